@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.25)
+project(lagea VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(LAGEA_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(LAGEA_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(LAGEA_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+# Every dependency is a Debian 12 package (see scripts/setup.sh).
+find_package(PkgConfig REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+find_library(MUJOCO_LIB mujoco REQUIRED)
+find_path(MUJOCO_INCLUDE mujoco/mujoco.h REQUIRED)
+find_library(EGL_LIB EGL REQUIRED)
+find_library(OSMESA_LIB OSMesa REQUIRED)
+find_package(Torch REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+
+add_library(mujoco::mujoco UNKNOWN IMPORTED)
+set_target_properties(mujoco::mujoco PROPERTIES IMPORTED_LOCATION ${MUJOCO_LIB}
+                      INTERFACE_INCLUDE_DIRECTORIES ${MUJOCO_INCLUDE})
+
+# Where the shipped scenes live, so binaries find them from any working directory.
+set(LAGEA_SCENE_DIR ${CMAKE_SOURCE_DIR}/scenes)
+
+if(LAGEA_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+# Layers, lowest first; each may depend only on layers above it in this list.
+foreach(layer core sim render tasks env net encoders feedback learn shaping experiments cli)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/src/${layer}/CMakeLists.txt)
+    add_subdirectory(src/${layer})
+  endif()
+  if(LAGEA_BUILD_TESTS AND EXISTS ${CMAKE_SOURCE_DIR}/tests/${layer}/CMakeLists.txt)
+    add_subdirectory(tests/${layer})
+  endif()
+endforeach()
+
+if(LAGEA_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

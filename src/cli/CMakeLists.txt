@@ -1,0 +1,5 @@
+add_library(lagea_cli_lib commands.cc parse.cc render_command.cc)
+target_link_libraries(lagea_cli_lib PUBLIC lagea_render CLI11::CLI11 nlohmann_json::nlohmann_json)
+add_executable(lagea main.cc)
+target_link_libraries(lagea PRIVATE lagea_cli_lib)
+set_target_properties(lagea PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,32 @@
+// Subcommands: each registers itself on the CLI11 app and reports a JSON summary.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace lagea::cli {
+
+// Options every subcommand shares.
+struct CommonOptions {
+  bool json = false;  // print one JSON object as the last line of output
+};
+
+// A subcommand: name, one-line description, and a function that adds its options to `sub`
+// and returns the action to run once parsing succeeded. The action returns the JSON summary.
+struct Command {
+  const char* name;
+  const char* description;
+  std::function<std::function<nlohmann::json()>(CLI::App& sub)> setup;
+};
+
+// The table of all subcommands (commands.cc): adding one touches one place.
+const std::vector<Command>& commands();
+
+// Each subcommand's registration, one per file.
+Command render_command();
+
+}  // namespace lagea::cli

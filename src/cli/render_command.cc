@@ -1,0 +1,42 @@
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "cli/command.h"
+#include "cli/parse.h"
+#include "render/renderer.h"
+#include "sim/physics.h"
+
+namespace lagea::cli {
+
+Command render_command() {
+  return {"render", "render one frame of a scene from a named camera to a PNG",
+          [](CLI::App& sub) {
+            struct Options {
+              std::string scene;
+              std::string camera = "corner2";
+              std::string size = "128x128";
+              std::string out = "frame.png";
+              bool fancy = false;
+            };
+            auto o = std::make_shared<Options>();
+            sub.add_option("--scene", o->scene, "MJCF scene file")->required();
+            sub.add_option("--camera", o->camera, "camera name")->capture_default_str();
+            sub.add_option("--size", o->size, "image size WxH")->capture_default_str();
+            sub.add_option("--out", o->out, "PNG file to write")->capture_default_str();
+            sub.add_flag("--fancy", o->fancy, "shadows, reflections and multisampling");
+            return [o]() -> nlohmann::json {
+              auto [width, height] = parse_size(o->size);
+              auto physics = sim::Physics::from_file(o->scene);
+              render::Renderer renderer(physics.shared_model(), {.fancy = o->fancy});
+              auto image = renderer.render(physics.data(), o->camera, width, height);
+              render::write_png(image, o->out);
+              std::cout << fmt::format("wrote {} ({}x{}, camera {}, {} backend)\n", o->out,
+                                       width, height, o->camera, renderer.backend());
+              return {{"out", o->out}, {"width", width}, {"height", height},
+                      {"camera", o->camera}, {"backend", renderer.backend()}};
+            };
+          }};
+}
+
+}  // namespace lagea::cli

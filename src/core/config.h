@@ -1,0 +1,82 @@
+// Typed configuration. Each component has one aggregate struct with in-class defaults; the struct
+// lists its fields once in a `visit` member, which gives key=value overrides, TOML files, help
+// text and the effective config written to a run directory from the same single declaration:
+//
+//   struct SacConfig {
+//     double lr = 1e-4;  // Adam step size (reference code)
+//     template <class V> void visit(V& v) { v("lr", lr, "Adam step size (reference code)"); }
+//   };
+//
+// Supported field types: bool, int, int64_t, double, float, std::string. A string field may be
+// restricted to a set of choices with v.choice(key, field, {"a", "b"}, doc). A nested component
+// is v.section("sac", sac) and its keys read "sac.lr".
+#pragma once
+
+#include <functional>
+#include <initializer_list>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace lagea {
+
+struct ConfigField {
+  std::string key;   // dotted path, e.g. "sac.lr"
+  std::string type;  // "bool", "int", "float", "string"
+  std::string doc;   // one-line reason for the default
+  std::vector<std::string> choices;             // empty: any value of the type
+  std::function<void(std::string_view)> parse;  // throws lagea::Error naming key and value
+  std::function<std::string()> format;          // current value as TOML literal
+};
+
+class ConfigFieldCollector {
+ public:
+  explicit ConfigFieldCollector(std::string prefix = "") : prefix_(std::move(prefix)) {}
+
+  void operator()(const char* key, bool& field, const char* doc);
+  void operator()(const char* key, int& field, const char* doc);
+  void operator()(const char* key, int64_t& field, const char* doc);
+  void operator()(const char* key, double& field, const char* doc);
+  void operator()(const char* key, float& field, const char* doc);
+  void operator()(const char* key, std::string& field, const char* doc);
+  void choice(const char* key, std::string& field, std::initializer_list<const char*> choices,
+              const char* doc);
+  template <typename Section>
+  void section(const char* key, Section& section) {
+    ConfigFieldCollector inner(prefix_ + key + ".");
+    section.visit(inner);
+    for (auto& f : inner.fields_) fields_.push_back(std::move(f));
+  }
+
+  std::vector<ConfigField>& fields() { return fields_; }
+
+ private:
+  std::string prefix_;
+  std::vector<ConfigField> fields_;
+};
+
+template <typename Config>
+std::vector<ConfigField> config_fields(Config& config) {
+  ConfigFieldCollector collector;
+  config.visit(collector);
+  return std::move(collector.fields());
+}
+
+// Applies "key=value"; unknown keys and unparsable values throw lagea::Error.
+void apply_override(std::vector<ConfigField>& fields, std::string_view assignment);
+// Applies every value of a TOML file (tables map to dotted sections).
+void apply_toml_file(std::vector<ConfigField>& fields, const std::string& path);
+void apply_toml_text(std::vector<ConfigField>& fields, std::string_view text,
+                     const std::string& source_name);
+// The effective configuration as a TOML document (sections as tables), with docs as comments.
+std::string to_toml(const std::vector<ConfigField>& fields);
+// One line per key: "key = default  # doc", for --help and docs.
+std::string describe(const std::vector<ConfigField>& fields);
+
+template <typename Config>
+void apply_overrides(Config& config, const std::vector<std::string>& assignments) {
+  auto fields = config_fields(config);
+  for (const auto& a : assignments) apply_override(fields, a);
+}
+
+}  // namespace lagea
