@@ -27,8 +27,9 @@ find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_library(MUJOCO_LIB mujoco REQUIRED)
 find_path(MUJOCO_INCLUDE mujoco/mujoco.h REQUIRED)
-find_library(EGL_LIB EGL REQUIRED)
-find_library(OSMESA_LIB OSMesa REQUIRED)
+# EGL and OSMesa are opened at run time (render/gl_context.cc); only their headers are needed.
+find_path(EGL_INCLUDE EGL/egl.h REQUIRED)
+find_path(OSMESA_INCLUDE GL/osmesa.h REQUIRED)
 find_package(Torch REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 

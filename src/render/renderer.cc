@@ -55,7 +55,18 @@ void Renderer::ensure_buffer(int width, int height) {
   m->vis.quality.offsamples = options_.fancy ? 4 : 0;
   if (!options_.fancy) m->vis.quality.shadowsize = 0;
   mjr_defaultContext(&gl_->context);
-  mjr_makeContext(m, &gl_->context, mjFONTSCALE_100);
+  struct Args {
+    mjModel* model;
+    mjrContext* context;
+  } args{m, &gl_->context};
+  // mjr_makeContext reports a missing or broken OpenGL through mju_error.
+  sim::guard_mujoco(
+      "mjr_makeContext",
+      [](void* p) {
+        auto* a = static_cast<Args*>(p);
+        mjr_makeContext(a->model, a->context, mjFONTSCALE_100);
+      },
+      &args);
   gl_->context_made = true;
   mjr_setBuffer(mjFB_OFFSCREEN, &gl_->context);
   if (gl_->context.currentBuffer != mjFB_OFFSCREEN) fail("OpenGL off-screen buffer unavailable");

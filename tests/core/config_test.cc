@@ -1,0 +1,118 @@
+#include "core/config.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "core/rng.h"
+
+namespace lagea {
+namespace {
+
+struct InnerConfig {
+  double lr = 1e-4;
+  int64_t batch = 256;
+  template <class V>
+  void visit(V& v) {
+    v("lr", lr, "step size");
+    v("batch", batch, "rows per update");
+  }
+};
+
+struct OuterConfig {
+  std::string method = "sac";
+  bool verbose = false;
+  float tau = 0.01f;
+  int seed = 0;
+  InnerConfig inner;
+  template <class V>
+  void visit(V& v) {
+    v.choice("method", method, {"sac", "lagea"}, "which learner");
+    v("verbose", verbose, "print more");
+    v("tau", tau, "Polyak rate");
+    v("seed", seed, "run seed");
+    v.section("inner", inner);
+  }
+};
+
+TEST(ConfigTest, OverridesParseEachType) {
+  OuterConfig c;
+  apply_overrides(c, {"method=lagea", "verbose=true", "tau=0.5", "seed=7", "inner.lr=3e-4",
+                      "inner.batch=64"});
+  EXPECT_EQ(c.method, "lagea");
+  EXPECT_TRUE(c.verbose);
+  EXPECT_FLOAT_EQ(c.tau, 0.5f);
+  EXPECT_EQ(c.seed, 7);
+  EXPECT_DOUBLE_EQ(c.inner.lr, 3e-4);
+  EXPECT_EQ(c.inner.batch, 64);
+}
+
+TEST(ConfigTest, BadKeysAndValuesAreRefusedWithTheirNames) {
+  OuterConfig c;
+  auto expect_error = [&](const std::string& a, const std::string& fragment) {
+    try {
+      apply_overrides(c, {a});
+      FAIL() << a;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+  };
+  expect_error("inner.lrr=1", "unknown config key 'inner.lrr'");
+  expect_error("seed=seven", "'seven' is not an integer");
+  expect_error("seed=1.5", "'1.5' is not an integer");
+  expect_error("tau=nan", "'nan' is not a finite number");
+  expect_error("verbose=maybe", "not a boolean");
+  expect_error("method=ppo", "'ppo' is not one of sac|lagea");
+  expect_error("seed", "not of the form key=value");
+  EXPECT_EQ(c.seed, 0);  // nothing half-applied
+}
+
+TEST(ConfigTest, TomlRoundTripThroughTheSameFields) {
+  OuterConfig c;
+  apply_overrides(c, {"method=lagea", "inner.batch=32", "tau=0.25"});
+  auto fields = config_fields(c);
+  std::string text = to_toml(fields);
+  OuterConfig d;
+  auto dfields = config_fields(d);
+  apply_toml_text(dfields, text, "effective.toml");
+  EXPECT_EQ(d.method, "lagea");
+  EXPECT_EQ(d.inner.batch, 32);
+  EXPECT_FLOAT_EQ(d.tau, 0.25f);
+  EXPECT_NE(text.find("[inner]"), std::string::npos);
+  EXPECT_NE(text.find("# rows per update"), std::string::npos);
+}
+
+TEST(ConfigTest, TomlErrorsNameTheFileAndKey) {
+  OuterConfig c;
+  auto fields = config_fields(c);
+  EXPECT_THROW(apply_toml_text(fields, "seed = = 3", "bad.toml"), Error);
+  try {
+    apply_toml_text(fields, "[inner]\nnope = 1\n", "bad.toml");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.toml: unknown config key 'inner.nope'"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(apply_toml_file(fields, "/nonexistent.toml"), Error);
+}
+
+TEST(RngTest, SameSeedSameStreamAndStateRoundTrips) {
+  Rng a(42), b(42);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(a.next_u64(), b.next_u64());
+  std::string state = a.save();
+  double next = a.uniform();
+  Rng c;
+  c.restore(state);
+  EXPECT_EQ(c.uniform(), next);
+  EXPECT_THROW(c.restore("garbage"), Error);
+}
+
+TEST(RngTest, DerivedStreamsDiffer) {
+  Rng s0 = Rng::derive(1, 0), s1 = Rng::derive(1, 1), t0 = Rng::derive(2, 0);
+  EXPECT_NE(s0.next_u64(), s1.next_u64());
+  EXPECT_NE(Rng::derive(1, 0).next_u64(), t0.next_u64());
+  EXPECT_EQ(Rng::derive(1, 0).next_u64(), Rng::derive(1, 0).next_u64());
+}
+
+}  // namespace
+}  // namespace lagea
