@@ -60,3 +60,7 @@ if(LAGEA_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+if(LAGEA_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -28,5 +28,13 @@ const std::vector<Command>& commands();
 
 // Each subcommand's registration, one per file.
 Command render_command();
+Command tasks_command();
+Command rollout_command();
+Command goal_image_command();
+Command probe_encoder_command();
+Command train_command();
+Command eval_command();
+Command plot_command();
+Command reflect_command();
 
 }  // namespace lagea::cli

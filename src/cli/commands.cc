@@ -5,6 +5,14 @@ namespace lagea::cli {
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       render_command(),
+      tasks_command(),
+      rollout_command(),
+      goal_image_command(),
+      probe_encoder_command(),
+      train_command(),
+      eval_command(),
+      plot_command(),
+      reflect_command(),
   };
   return table;
 }

@@ -3,11 +3,28 @@
 #include <iostream>
 
 #include "cli/command.h"
+#include "cli/env_options.h"
 #include "cli/parse.h"
+#include "core/error.h"
 #include "render/renderer.h"
 #include "sim/physics.h"
 
 namespace lagea::cli {
+namespace {
+
+// The reset frame of a task, rendered as training frames are (Environment::render).
+nlohmann::json render_task(const env::EnvConfig& config, const std::string& camera, int width,
+                           int height, const std::string& out) {
+  env::Environment environment(config);
+  environment.reset(static_cast<uint64_t>(config.seed));
+  render::write_png(environment.render(camera, width, height), out);
+  std::cout << fmt::format("wrote {} ({}x{}, {} seed {}, camera {})\n", out, width, height,
+                           environment.task().name, config.seed, camera);
+  return {{"out", out}, {"width", width}, {"height", height}, {"camera", camera},
+          {"task", environment.task().name}, {"seed", config.seed}};
+}
+
+}  // namespace
 
 Command render_command() {
   return {"render", "render one frame of a scene from a named camera to a PNG",
@@ -18,15 +35,21 @@ Command render_command() {
               std::string size = "128x128";
               std::string out = "frame.png";
               bool fancy = false;
+              env::EnvConfig env{.task = ""};
             };
             auto o = std::make_shared<Options>();
-            sub.add_option("--scene", o->scene, "MJCF scene file")->required();
+            sub.add_option("--scene", o->scene, "MJCF scene file (or use --task)");
+            add_env_options(sub, o->env, /*task_required=*/false);
             sub.add_option("--camera", o->camera, "camera name")->capture_default_str();
             sub.add_option("--size", o->size, "image size WxH")->capture_default_str();
             sub.add_option("--out", o->out, "PNG file to write")->capture_default_str();
             sub.add_flag("--fancy", o->fancy, "shadows, reflections and multisampling");
             return [o]() -> nlohmann::json {
               auto [width, height] = parse_size(o->size);
+              if (o->scene.empty() == o->env.task.empty()) {
+                fail("give exactly one of --scene FILE.xml or --task NAME");
+              }
+              if (!o->env.task.empty()) return render_task(o->env, o->camera, width, height, o->out);
               auto physics = sim::Physics::from_file(o->scene);
               render::Renderer renderer(physics.shared_model(), {.fancy = o->fancy});
               auto image = renderer.render(physics.data(), o->camera, width, height);

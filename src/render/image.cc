@@ -21,6 +21,28 @@ void write_png(const Image& image, const std::string& path) {
   }
 }
 
+std::vector<uint8_t> encode_png(const Image& image) {
+  LAGEA_CHECK(image.rgb.size() == static_cast<size_t>(image.width) * image.height * 3);
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  png.width = static_cast<png_uint_32>(image.width);
+  png.height = static_cast<png_uint_32>(image.height);
+  png.format = PNG_FORMAT_RGB;
+  // fast deflate: these bytes go straight onto the wire, encoding time matters more than size
+  png.flags = PNG_IMAGE_FLAG_FAST;
+  // first call sizes the buffer, second writes into it
+  png_alloc_size_t size = 0;
+  if (!png_image_write_to_memory(&png, nullptr, &size, 0, image.rgb.data(), 0, nullptr)) {
+    fail("cannot encode {}x{} PNG: {}", image.width, image.height, png.message);
+  }
+  std::vector<uint8_t> bytes(size);
+  if (!png_image_write_to_memory(&png, bytes.data(), &size, 0, image.rgb.data(), 0, nullptr)) {
+    fail("cannot encode {}x{} PNG: {}", image.width, image.height, png.message);
+  }
+  bytes.resize(size);
+  return bytes;
+}
+
 Image read_png(const std::string& path) {
   png_image png{};
   png.version = PNG_IMAGE_VERSION;

@@ -18,5 +18,7 @@ struct Image {
 // Writes an 8-bit RGB PNG; throws lagea::Error if the file cannot be written.
 void write_png(const Image& image, const std::string& path);
 Image read_png(const std::string& path);
+// The same PNG bytes in memory (for data URLs sent to a VLM); throws lagea::Error on failure.
+std::vector<uint8_t> encode_png(const Image& image);
 
 }  // namespace lagea::render

@@ -1,0 +1,66 @@
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "cli/command.h"
+#include "cli/env_options.h"
+#include "cli/parse.h"
+#include "env/goal_image.h"
+#include "tasks/registry.h"
+
+namespace lagea::cli {
+namespace {
+
+// `--task all`: one row per variant (fixed with --seed, random with --seed + 1), one column per
+// registered task, in registry order.
+template <typename Options>
+nlohmann::json contact_sheet(const Options& o, int width, int height) {
+  std::vector<render::Image> images;
+  nlohmann::json steps = nlohmann::json::array();
+  for (const char* variant : {"fixed", "random"}) {
+    for (const auto& name : tasks::task_names()) {
+      env::EnvConfig config = o.env;
+      config.task = name;
+      config.variant = variant;
+      config.seed = o.env.seed + (variant == std::string("random"));
+      const auto goal = env::goal_image(config, o.camera, width, height);
+      images.push_back(goal.image);
+      steps.push_back({{"task", name}, {"variant", variant}, {"seed", config.seed}, {"step", goal.step}});
+      std::cerr << fmt::format("{} {} seed {}: first success at step {}\n", name, variant,
+                               config.seed, goal.step);
+    }
+  }
+  render::write_png(env::tile(images, static_cast<int>(tasks::task_names().size())), o.out);
+  std::cout << fmt::format("wrote {} ({} goal images)\n", o.out, images.size());
+  return {{"out", o.out}, {"camera", o.camera}, {"images", steps}};
+}
+
+}  // namespace
+
+Command goal_image_command() {
+  return {"goal-image", "render the expert's first success frame for a task, variant and seed",
+          [](CLI::App& sub) {
+            struct Options {
+              env::EnvConfig env;
+              std::string camera = "corner2";
+              std::string size = "128x128";
+              std::string out = "goal.png";
+            };
+            auto o = std::make_shared<Options>();
+            add_env_options(sub, o->env);  // --task all: contact sheet of every task and variant
+            sub.add_option("--camera", o->camera, "camera name")->capture_default_str();
+            sub.add_option("--size", o->size, "image size WxH")->capture_default_str();
+            sub.add_option("--out", o->out, "PNG file to write")->capture_default_str();
+            return [o]() -> nlohmann::json {
+              auto [width, height] = parse_size(o->size);
+              if (o->env.task == "all") return contact_sheet(*o, width, height);
+              const auto goal = env::goal_image(o->env, o->camera, width, height);
+              render::write_png(goal.image, o->out);
+              std::cout << fmt::format("wrote {} (first success at step {})\n", o->out, goal.step);
+              return {{"out", o->out}, {"task", o->env.task}, {"seed", o->env.seed},
+                      {"camera", o->camera}, {"step", goal.step}};
+            };
+          }};
+}
+
+}  // namespace lagea::cli

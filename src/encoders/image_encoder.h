@@ -1,0 +1,121 @@
+// Image encoders: a batch of RGB frames -> one float vector per frame (batch x dim). A backend is
+// chosen by a spec string; its preprocessing (crop, resize, normalise) is part of its config.
+//
+//   pixels             normalised downsampled pixels (weightless)
+//   randconv           a fixed, seeded random convolutional feature network (weightless, libtorch)
+//   histogram          spatial colour histograms + gradient-orientation histograms (weightless)
+//   torchscript:FILE   a TorchScript module, e.g. LIV's or CLIP's image tower (tools/)
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+
+#include "encoders/embeddings.h"
+#include "encoders/preprocess.h"
+#include "render/image.h"
+
+namespace lagea::encoders {
+
+struct PixelsConfig {
+  PreprocessConfig preprocess{.crop = "none", .size = 16, .normalise = "clip"};
+  bool centre = true;  // subtract each vector's mean, so cosine = Pearson correlation of pixels
+
+  template <class V>
+  void visit(V& v) {
+    v.section("preprocess", preprocess);
+    v("centre", centre, "subtract each vector's mean: cosine becomes pixel correlation");
+  }
+};
+
+struct RandConvConfig {
+  PreprocessConfig preprocess{.crop = "none", .size = 84, .normalise = "clip"};
+  int layers = 3;      // a 4x4/4 patch layer, then 3x3 stride-2 convolutions: 84 px -> 6 x 6
+  int channels = 32;   // per layer; 32 keeps 84-px frames near 0.1 ms each
+  int pool = 4;        // final map averaged to pool x pool cells, keeping coarse layout
+  bool centre = true;  // subtract each vector's mean: ReLU features share a large positive part
+  int64_t seed = 1;    // fixed so embeddings compare across runs (not the run seed)
+
+  template <class V>
+  void visit(V& v) {
+    v.section("preprocess", preprocess);
+    v("layers", layers, "a 4x4/4 patch layer, then 3x3 stride-2 convolutions");
+    v("channels", channels, "channels per layer; 32 keeps 84-px frames near 0.1 ms each");
+    v("pool", pool, "final map averaged to pool x pool cells, keeping coarse layout");
+    v("centre", centre, "subtract each vector's mean: ReLU features share a positive part");
+    v("seed", seed, "weight seed, fixed so embeddings compare across runs");
+  }
+};
+
+struct HistogramConfig {
+  PreprocessConfig preprocess{.crop = "none", .size = 64, .normalise = "unit"};
+  int grid = 2;              // grid x grid cells, each with its own histograms (coarse layout)
+  int colour_bins = 4;       // per channel; joint RGB histogram of colour_bins^3 bins
+  int orientation_bins = 8;  // gradient orientations, magnitude-weighted (edges, shapes)
+
+  template <class V>
+  void visit(V& v) {
+    v.section("preprocess", preprocess);
+    v("grid", grid, "grid x grid cells with their own histograms (coarse layout)");
+    v("colour_bins", colour_bins, "bins per channel of the joint RGB histogram");
+    v("orientation_bins", orientation_bins, "gradient-orientation bins (edges, shapes)");
+  }
+};
+
+struct TorchScriptImageConfig {
+  PreprocessConfig preprocess{.crop = "centre", .size = 224, .normalise = "clip"};  // LIV's
+
+  template <class V>
+  void visit(V& v) {
+    v.section("preprocess", preprocess);
+  }
+};
+
+struct ImageEncoderConfig {
+  std::string spec = "pixels";  // best mean probe correlation at <= 1 ms/frame (docs/encoders.md)
+  int batch = 64;  // frames per forward pass; bounds activation memory of large networks
+  PixelsConfig pixels;
+  RandConvConfig randconv;
+  HistogramConfig histogram;
+  TorchScriptImageConfig torchscript;
+
+  template <class V>
+  void visit(V& v) {
+    v("spec", spec, "pixels|randconv|histogram|torchscript:FILE (see docs/encoders.md)");
+    v("batch", batch, "frames per forward pass; bounds activation memory");
+    v.section("pixels", pixels);
+    v.section("randconv", randconv);
+    v.section("histogram", histogram);
+    v.section("torchscript", torchscript);
+  }
+};
+
+class ImageEncoder {
+ public:
+  virtual ~ImageEncoder() = default;
+
+  // The spec this encoder was made from and the length of its vectors.
+  const std::string& spec() const { return spec_; }
+  int dim() const { return dim_; }
+
+  // (frames.size() x dim), in chunks of at most `batch` frames per forward pass.
+  Embeddings encode(std::span<const render::Image> frames);
+  Embeddings encode(const render::Image& frame) { return encode(std::span(&frame, 1)); }
+
+ protected:
+  ImageEncoder(std::string spec, int dim, int batch);
+  // Fills (frames.size() x dim) floats at `out`; frames.size() <= batch.
+  virtual void encode_batch(std::span<const render::Image> frames, float* out) = 0;
+  void set_dim(int dim) { dim_ = dim; }
+
+ private:
+  std::string spec_;
+  int dim_;
+  int batch_;
+};
+
+// Throws lagea::Error for an unknown spec, a bad config value or an unloadable model file.
+std::unique_ptr<ImageEncoder> make_image_encoder(const ImageEncoderConfig& config);
+
+}  // namespace lagea::encoders

@@ -1,0 +1,96 @@
+#include "experiments/launch.h"
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+#include "env/video.h"
+#include "learn/sac.h"
+
+namespace lagea::experiments {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> flag_assignments(const TrainArgs& a) {
+  std::vector<std::string> out;
+  if (a.task) out.push_back("env.task=" + *a.task);
+  if (a.variant) out.push_back("env.variant=" + *a.variant);
+  if (a.method) out.push_back("train.method=" + *a.method);
+  if (a.steps) out.push_back(fmt::format("train.steps={}", *a.steps));
+  if (a.seed) out.push_back(fmt::format("env.seed={}", *a.seed));
+  if (a.threads) out.push_back(fmt::format("train.threads={}", *a.threads));
+  return out;
+}
+
+RunConfig load_run_config(const fs::path& dir) {
+  RunDir run{dir};
+  if (!fs::exists(run.config())) {
+    fail("'{}' is not a run directory (no config.toml in it)", dir.string());
+  }
+  RunConfig config;
+  configure(config, run.config().string(), {});
+  return config;
+}
+
+}  // namespace
+
+TrainOptions plan_training(const TrainArgs& args) {
+  TrainOptions options;
+  options.resume = !args.resume.empty();
+  if (options.resume) {
+    options.config = load_run_config(args.resume);
+    options.run_dir = args.resume;
+    if (!fs::exists(RunDir{args.resume}.latest_checkpoint())) {
+      fail("cannot resume '{}': it has no checkpoints/latest.ckpt", args.resume);
+    }
+  }
+  auto sets = args.sets;
+  for (auto& s : flag_assignments(args)) sets.push_back(std::move(s));
+  configure(options.config, args.config_file, sets);
+  if (!options.resume) {
+    const auto& c = options.config;
+    options.run_dir =
+        args.run_dir.empty()
+            ? fs::path("runs") / default_run_name(c.env.task, c.train.method, c.env.seed)
+            : fs::path(args.run_dir);
+    if (fs::exists(RunDir{options.run_dir}.config())) {
+      fail("run directory '{}' already holds a run (use --resume {} to continue it)",
+           options.run_dir.string(), options.run_dir.string());
+    }
+  }
+  return options;
+}
+
+EvalResult evaluate_run(const EvalArgs& args, std::FILE* out) {
+  RunDir dir{args.run_dir};
+  RunConfig config = load_run_config(dir.root);
+  learn::set_torch_threads(config.train.threads);
+  fs::path checkpoint =
+      args.checkpoint == "latest" ? dir.latest_checkpoint() : fs::path(args.checkpoint);
+  auto env = make_metaworld_env(config.env);
+  learn::Sac agent(config.sac, env->obs_dim(), env->action_dim(), 0);
+  agent.restore(learn::ArchiveReader(checkpoint.string()), "agent.");
+  int episodes = args.episodes.value_or(env->fixed_goal() ? config.eval.episodes_fixed
+                                                          : config.eval.episodes_random);
+  if (episodes < 1) fail("--episodes {} must be at least 1", episodes);
+  std::unique_ptr<env::GifWriter> gif;
+  if (!args.video.empty()) {
+    gif = std::make_unique<env::GifWriter>(args.video, args.video_size, args.video_size);
+  }
+  auto record = [&](TrainEnv& e) {
+    if (gif) gif->add(e.environment()->render(args.camera, args.video_size, args.video_size));
+  };
+  auto policy = [&agent](std::span<const float> obs, std::span<float> action) {
+    agent.act(obs, /*deterministic=*/true, action);
+  };
+  EvalResult r = evaluate(*env, policy, episodes, eval_seed(config.env.seed), record);
+  if (gif) gif->close();
+  if (out) {
+    fmt::print(out, "{}: {} episodes, success {:.2f} (any step {:.2f}), return {:.1f}\n",
+               checkpoint.string(), r.episodes, r.success_final, r.success_any, r.mean_return);
+  }
+  return r;
+}
+
+}  // namespace lagea::experiments

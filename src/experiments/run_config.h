@@ -1,0 +1,87 @@
+// Everything a training run is configured by, one struct per component; `lagea train` builds it
+// from defaults, then --config FILE.toml, then --set key=value, and writes it to RUN_DIR/config.toml.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "encoders/image_encoder.h"
+#include "encoders/text_encoder.h"
+#include "env/environment.h"
+#include "experiments/method_config.h"
+#include "feedback/config.h"
+#include "learn/replay_buffer.h"
+#include "learn/sac.h"
+#include "shaping/config.h"
+
+namespace lagea::experiments {
+
+// The run seed is env.seed: the fixed variant's configuration and every stream derive from it.
+struct TrainConfig {
+  std::string method = "sac";  // reward method (sac = sparse reward only)
+  int64_t steps = 1'000'000;   // env steps in total (paper)
+  int64_t warmup = 10'000;     // uniform random actions before the first update (reference)
+  int updates_per_step = 1;    // gradient updates per env step after warm-up (reference)
+  int threads = 1;             // libtorch threads: 1 leaves the other core to the simulator
+  int64_t checkpoint_every = 50'000;  // env steps between checkpoints (plus one at the end)
+
+  template <class V>
+  void visit(V& v) {
+    v("method", method, "reward method; sac = sparse task reward only");
+    v("steps", steps, "env steps in total (paper: 1M)");
+    v("warmup", warmup, "uniform random actions before the first update (reference: 10k)");
+    v("updates_per_step", updates_per_step, "gradient updates per env step after warm-up (reference)");
+    v("threads", threads, "libtorch threads; 1 leaves the other core to the simulator");
+    v("checkpoint_every", checkpoint_every, "env steps between checkpoints, plus one at the end");
+  }
+};
+
+struct EvalConfig {
+  int64_t every = 10'000;     // env steps between evaluations (reference)
+  int episodes_random = 10;   // episodes per evaluation on random-goal tasks (reference)
+  int episodes_fixed = 1;     // fixed goal: env and policy are deterministic, one suffices
+
+  template <class V>
+  void visit(V& v) {
+    v("every", every, "env steps between evaluations (reference: 10k)");
+    v("episodes_random", episodes_random, "episodes per evaluation on random-goal tasks (reference)");
+    v("episodes_fixed", episodes_fixed, "episodes per evaluation on fixed-goal tasks (deterministic)");
+  }
+};
+
+struct RunConfig {
+  TrainConfig train;
+  EvalConfig eval;
+  env::EnvConfig env;
+  learn::SacConfig sac;
+  learn::ReplayConfig replay;
+  // the shaping methods (unused by sac): frames, encoders, feedback and the method's numbers
+  MethodHookConfig hook;
+  encoders::ImageEncoderConfig image_encoder;
+  encoders::TextEncoderConfig text_encoder;  // instruction and feedback text
+  feedback::FeedbackConfig feedback;
+  shaping::ShapingConfig shaping;
+
+  template <class V>
+  void visit(V& v) {
+    v.section("train", train);
+    v.section("eval", eval);
+    v.section("env", env);
+    v.section("sac", sac);
+    v.section("replay", replay);
+    v.section("hook", hook);
+    v.section("image_encoder", image_encoder);
+    v.section("text_encoder", text_encoder);
+    v.section("feedback", feedback);
+    v.section("shaping", shaping);
+  }
+};
+
+// Applies a TOML file (if `file` is not empty) then each key=value, and checks the values that
+// no single field can check alone. Throws lagea::Error naming the offending key and value.
+void configure(RunConfig& config, const std::string& file, const std::vector<std::string>& sets);
+void validate(const RunConfig& config);
+// The effective configuration as TOML (with a one-line reason per key).
+std::string to_toml(RunConfig config);
+
+}  // namespace lagea::experiments

@@ -1,0 +1,107 @@
+#include "experiments/run_dir.h"
+
+#include <fmt/chrono.h>
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace lagea::experiments {
+
+namespace fs = std::filesystem;
+
+std::string default_run_name(const std::string& task, const std::string& method, int64_t seed) {
+  std::time_t now = std::time(nullptr);
+  return fmt::format("{}__{}__{}__{:%Y%m%d-%H%M%S}", task, method, seed, fmt::localtime(now));
+}
+
+void write_file_atomic(const fs::path& path, const std::string& text) {
+  fs::path tmp = path;
+  tmp += ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out.flush()) fail("cannot write '{}'", tmp.string());
+  }
+  fs::rename(tmp, path);
+}
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail("cannot read '{}'", path.string());
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+CsvLog::CsvLog(fs::path path, const std::vector<std::string>& header, int64_t resume_bytes)
+    : path_(std::move(path)), columns_(static_cast<int>(header.size())) {
+  if (resume_bytes >= 0) {
+    if (!fs::exists(path_) || static_cast<int64_t>(fs::file_size(path_)) < resume_bytes) {
+      fail("cannot resume '{}': the checkpoint expects at least {} bytes of it", path_.string(),
+           resume_bytes);
+    }
+    fs::resize_file(path_, resume_bytes);
+  }
+  file_ = std::fopen(path_.c_str(), resume_bytes >= 0 ? "ab" : "wb");
+  if (!file_) fail("cannot write '{}': {}", path_.string(), std::strerror(errno));
+  bytes_ = resume_bytes >= 0 ? resume_bytes : 0;
+  if (resume_bytes < 0) {
+    std::string line = fmt::format("{}\n", fmt::join(header, ","));
+    std::fputs(line.c_str(), file_);
+    std::fflush(file_);
+    bytes_ += static_cast<int64_t>(line.size());
+  }
+}
+
+CsvLog::~CsvLog() {
+  if (file_) std::fclose(file_);
+}
+
+void CsvLog::row(const std::vector<double>& values) {
+  LAGEA_CHECK(static_cast<int>(values.size()) == columns_);
+  // shortest representation that reads back to the same double
+  std::string line = fmt::format("{}\n", fmt::join(values, ","));
+  if (std::fputs(line.c_str(), file_) < 0 || std::fflush(file_) != 0) {
+    fail("cannot append to '{}': {}", path_.string(), std::strerror(errno));
+  }
+  bytes_ += static_cast<int64_t>(line.size());
+}
+
+int CsvTable::column(const std::string& name) const {
+  for (size_t i = 0; i < header.size(); ++i) {
+    if (header[i] == name) return static_cast<int>(i);
+  }
+  fail("CSV has no column '{}' (columns: {})", name, fmt::join(header, ","));
+}
+
+CsvTable read_csv(const fs::path& path) {
+  std::istringstream in(read_file(path));
+  CsvTable table;
+  std::string line, cell;
+  if (!std::getline(in, line)) fail("'{}' is empty (expected a CSV header)", path.string());
+  std::istringstream head(line);
+  while (std::getline(head, cell, ',')) table.header.push_back(cell);
+  for (int n = 2; std::getline(in, line); ++n) {
+    std::vector<double> row;
+    std::istringstream cells(line);
+    while (std::getline(cells, cell, ',')) {
+      char* end = nullptr;
+      row.push_back(std::strtod(cell.c_str(), &end));
+      if (end == cell.c_str()) fail("'{}' line {}: '{}' is not a number", path.string(), n, cell);
+    }
+    if (row.size() != table.header.size()) {
+      fail("'{}' line {}: {} values for {} columns", path.string(), n, row.size(),
+           table.header.size());
+    }
+    table.rows.push_back(std::move(row));
+  }
+  return table;
+}
+
+}  // namespace lagea::experiments

@@ -1,0 +1,66 @@
+// A run directory and the append-only CSV logs in it:
+//   config.toml   the effective configuration      metrics.csv  one row per training episode
+//   eval.csv      one row per evaluation           summary.json the run's outcome
+//   curve.png     learning curve                   checkpoints/latest.ckpt
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace lagea::experiments {
+
+struct RunDir {
+  std::filesystem::path root;
+
+  std::filesystem::path config() const { return root / "config.toml"; }
+  std::filesystem::path metrics() const { return root / "metrics.csv"; }
+  std::filesystem::path eval() const { return root / "eval.csv"; }
+  std::filesystem::path summary() const { return root / "summary.json"; }
+  std::filesystem::path curve() const { return root / "curve.png"; }
+  std::filesystem::path checkpoints() const { return root / "checkpoints"; }
+  std::filesystem::path latest_checkpoint() const { return checkpoints() / "latest.ckpt"; }
+};
+
+// "runs/<task>__<method>__<seed>__<YYYYmmdd-HHMMSS>", the CleanRL naming.
+std::string default_run_name(const std::string& task, const std::string& method, int64_t seed);
+
+// Writes `text` to `path` atomically (temp file + rename).
+void write_file_atomic(const std::filesystem::path& path, const std::string& text);
+std::string read_file(const std::filesystem::path& path);
+
+// A CSV file with a fixed header, written row by row and flushed after each row so a crash
+// loses nothing already logged.
+class CsvLog {
+ public:
+  // Creates the file with `header`, or, with resume_bytes >= 0, cuts an existing file back to
+  // that size (what a checkpoint recorded) and appends after it.
+  CsvLog(std::filesystem::path path, const std::vector<std::string>& header,
+         int64_t resume_bytes = -1);
+  ~CsvLog();
+  CsvLog(const CsvLog&) = delete;
+  CsvLog& operator=(const CsvLog&) = delete;
+
+  void row(const std::vector<double>& values);
+  int64_t bytes() const { return bytes_; }
+  int columns() const { return columns_; }
+
+ private:
+  std::filesystem::path path_;
+  std::FILE* file_ = nullptr;
+  int columns_;
+  int64_t bytes_ = 0;
+};
+
+// Column name -> values, read back from a CSV log (for plots and reports).
+struct CsvTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  // Index of column `name`; throws lagea::Error naming the file's columns if absent.
+  int column(const std::string& name) const;
+};
+CsvTable read_csv(const std::filesystem::path& path);
+
+}  // namespace lagea::experiments

@@ -1,0 +1,55 @@
+// The training loop's counters and the parts of its state a checkpoint needs besides the agent,
+// the replay buffer and the hook: each field is listed once in visit(), which both saves and
+// restores it as a named checkpoint record.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/rng.h"
+#include "experiments/evaluate.h"
+#include "learn/archive.h"
+#include "learn/replay_buffer.h"
+
+namespace lagea::experiments {
+
+struct TrainerState {
+  int64_t step = 0;               // env steps taken in the run
+  int64_t episode = 0;            // id of the episode in progress
+  int episode_step = 0;           // steps taken in it
+  int64_t episode_first_row = 0;  // its step 0's buffer row
+  uint64_t episode_seed = 0;      // its reset seed (resume replays it)
+  double episode_return = 0;
+  bool success_any = false;
+  int64_t episode_updates = 0;
+  std::array<double, 6> episode_losses{};  // sums over the episode's updates, metrics.csv order
+  std::vector<double> episode_stats;       // (hook stats) sums over the episode's updates
+  EvalResult last_eval;
+  int64_t last_eval_step = -1;
+  double best_success = 0;
+  int64_t first_solved_step = -1;
+  int64_t metrics_bytes = 0;  // metrics.csv / eval.csv sizes at the checkpoint: resume cuts back
+  int64_t eval_bytes = 0;
+  double wall_s = 0;  // wall time of the run up to the checkpoint
+
+  template <class V>
+  void visit(V&& v) {
+    v("step", step), v("episode", episode), v("episode_step", episode_step);
+    v("episode_first_row", episode_first_row), v("episode_seed", episode_seed);
+    v("episode_return", episode_return), v("success_any", success_any);
+    v("episode_updates", episode_updates), v("episode_losses", episode_losses);
+    v("last_eval", last_eval), v("last_eval_step", last_eval_step);
+    v("best_success", best_success), v("first_solved_step", first_solved_step);
+    v("metrics_bytes", metrics_bytes), v("eval_bytes", eval_bytes), v("wall_s", wall_s);
+  }
+};
+
+void save_trainer_state(learn::ArchiveWriter& out, TrainerState& state, const Rng& rng,
+                        const std::vector<float>& obs, const std::vector<float>& episode_actions);
+// Throws lagea::Error if the records do not fit `layout` and `num_stats`.
+void restore_trainer_state(const learn::ArchiveReader& in, TrainerState& state, Rng& rng,
+                           std::vector<float>& obs, std::vector<float>& episode_actions,
+                           const learn::ReplayLayout& layout, size_t num_stats);
+
+}  // namespace lagea::experiments

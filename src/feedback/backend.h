@@ -1,0 +1,44 @@
+// A feedback backend turns one finished episode into a reflection (or free text). Backends are
+// chosen by spec: "builtin" (the state critic) or "openai:<URL>" (an OpenAI-compatible chat
+// completions server). A failed reflection is "no feedback": never a default filled in.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "feedback/config.h"
+#include "feedback/episode_record.h"
+#include "feedback/reflection.h"
+
+namespace lagea::feedback {
+
+struct FeedbackResult {
+  std::optional<Reflection> reflection;  // structured mode, validated
+  std::string free_text;                 // free-form mode
+  Provenance provenance;
+  std::string failure;  // non-empty: no feedback for this episode, and why
+
+  bool ok() const { return failure.empty(); }
+  // What gets embedded: free text, else the summary, else the fix, else the instruction.
+  std::string embedding_text(const std::string& instruction) const;
+};
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  // Thread-safe. Server and model failures come back as a failed result, never as exceptions.
+  virtual FeedbackResult reflect(const EpisodeRecord& record, const std::string& history_digest,
+                                 uint64_t episode) const = 0;
+};
+
+std::unique_ptr<Backend> make_builtin_backend(const FeedbackConfig& config, uint64_t seed);
+// `base_url` as in the OpenAI clients, e.g. http://127.0.0.1:8080/v1 (POSTs <url>/chat/completions).
+std::unique_ptr<Backend> make_openai_backend(const std::string& base_url,
+                                             const FeedbackConfig& config);
+
+// By config.vlm. Throws lagea::Error for an unknown spec or bad config (e.g. a missing API key variable).
+std::unique_ptr<Backend> make_backend(const FeedbackConfig& config, uint64_t seed);
+
+}  // namespace lagea::feedback

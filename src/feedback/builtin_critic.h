@@ -1,0 +1,44 @@
+// The built-in state critic: writes the reflection schema from privileged simulator state
+// recorded during the episode (no VLM). It maps the episode to the taxonomy with a few readable
+// rules on hand/object/goal distances, finger opening, grasp and contacts, cites the steps where
+// the decisive change happened, and says it came from the built-in critic. Optional noise (a
+// wrong code or wrong frames with probability p) emulates an unreliable small VLM.
+#pragma once
+
+#include <cstdint>
+
+#include "feedback/episode_record.h"
+#include "feedback/reflection.h"
+
+namespace lagea::feedback {
+
+struct CriticConfig {
+  double near_m = 0.05;          // the hand is "at the object" within 5 cm (tcp to object)
+  double closed_opening = 0.8;   // opening 1 is open, ~0.3 closed: below 0.8 the gripper closed
+  double moved_m = 0.02;         // the object "moved" once 2 cm from its start (noise is < 1 mm)
+  double on_course_m = 0.05;     // a goal within 5 cm of the object's line of motion is on course
+  int approach_window = 10;      // steps before closing used to measure the approach direction
+  double side_approach_deg = 60; // an approach more than 60 degrees off vertical is from the side
+  double noise = 0.0;            // probability of a wrong code, and separately of wrong frames
+
+  template <typename V>
+  void visit(V& v) {
+    v("near_m", near_m, "the hand is at the object within this tcp-object distance (m)");
+    v("closed_opening", closed_opening, "finger opening below this counts as closed (1 = open)");
+    v("moved_m", moved_m, "object displacement that counts as moved (m)");
+    v("on_course_m", on_course_m, "max goal distance from the object's line of motion (m)");
+    v("approach_window", approach_window, "steps before closing that define the approach");
+    v("side_approach_deg", side_approach_deg, "approach angle off vertical that counts as side");
+    v("noise", noise, "probability of a wrong code / wrong frames (emulates a small VLM)");
+  }
+};
+
+inline constexpr const char* kBuiltinSource = "builtin critic";
+inline constexpr const char* kBuiltinModel = "state-critic-1";
+
+// The critic's reflection for `record`; deterministic in (seed, episode). The result always
+// passes validate() for the record's limits. LAGEA_CHECKs a non-empty record.
+Reflection critique(const EpisodeRecord& record, const CriticConfig& config, uint64_t seed,
+                    uint64_t episode);
+
+}  // namespace lagea::feedback

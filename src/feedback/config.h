@@ -1,0 +1,53 @@
+// Feedback configuration: which VLM backend, what it is sent, retries and the async worker.
+#pragma once
+
+#include <string>
+
+#include "feedback/builtin_critic.h"
+#include "net/http_client.h"
+
+namespace lagea::feedback {
+
+struct FeedbackConfig {
+  std::string vlm = "builtin";  // "builtin" or "openai:<base URL, e.g. http://host:8080/v1>"
+  std::string model = "Qwen2.5-VL-3B-Instruct";  // the paper's VLM
+  std::string mode = "structured";  // structured (schema) | freeform (ablation "Feedback Quality")
+  int num_frames = 64;          // frames sent, uniform over the episode (paper/reference: 64)
+  int history = 10;             // K: reflections per task in the prompt's digest (paper: 10)
+  int max_attempts = 10;        // VLM calls per episode on schema violations (reference: 10)
+  double deadline_s = 600;      // no new attempt after this long: a stuck server cannot hold a worker
+  double temperature = 0.5;     // reference sampling temperature
+  int max_tokens = 2048;        // reference generation limit
+  bool json_schema = true;      // send response_format json_schema for constrained decoding
+  bool retry_with_errors = true;  // show the model its violations when asking again
+  int concurrency = 1;          // worker threads: one VLM call at a time keeps a small GPU fed
+  int queue_capacity = 4;       // episodes waiting for feedback before submit() waits
+  double submit_timeout_s = 0.0;  // wait for room in a full queue, then drop (counted)
+  int worker_nice = 10;         // workers yield the CPU to collection and learning (0..19)
+  CriticConfig critic;
+  net::HttpConfig http;
+
+  template <typename V>
+  void visit(V& v) {
+    v("vlm", vlm, "builtin (state critic) or openai:<base URL> (chat completions server)");
+    v("model", model, "model name sent to the server (the paper's VLM)");
+    v.choice("mode", mode, {"structured", "freeform"},
+             "structured JSON reflection, or free text (ablation Feedback Quality)");
+    v("num_frames", num_frames, "frames sent, uniform over the episode (reference: 64)");
+    v("history", history, "K reflections per task summarised in the prompt (paper: 10)");
+    v("max_attempts", max_attempts, "VLM calls per episode on schema violations (reference: 10)");
+    v("deadline_s", deadline_s, "no new VLM attempt for an episode after this many seconds");
+    v("temperature", temperature, "sampling temperature (reference: 0.5)");
+    v("max_tokens", max_tokens, "generation limit (reference: 2048)");
+    v("json_schema", json_schema, "send response_format json_schema (constrained decoding)");
+    v("retry_with_errors", retry_with_errors, "tell the model its violations when retrying");
+    v("concurrency", concurrency, "worker threads making VLM calls");
+    v("queue_capacity", queue_capacity, "episodes waiting for feedback before submit waits");
+    v("submit_timeout_s", submit_timeout_s, "wait for queue room, then drop the episode (counted)");
+    v("worker_nice", worker_nice, "nice level of worker threads: feedback yields to training");
+    v.section("critic", critic);
+    v.section("http", http);
+  }
+};
+
+}  // namespace lagea::feedback

@@ -1,0 +1,141 @@
+// The "openai:<URL>" backend: an OpenAI-compatible /chat/completions server (llama.cpp server,
+// vLLM, Ollama) sees the prompt and the frames as base64 PNG data URLs and answers under
+// response_format json_schema. Each reply is validated; a violation is retried up to
+// max_attempts, then the episode has no feedback.
+#include <fmt/format.h>
+
+#include <chrono>
+
+#include "feedback/backend.h"
+#include "feedback/prompt.h"
+#include "net/base64.h"
+#include "net/http_client.h"
+
+namespace lagea::feedback {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+json user_content(const Prompt& prompt) {
+  json parts = json::array();
+  for (const auto& part : prompt.user) {
+    if (part.image == nullptr) {
+      parts.push_back({{"type", "text"}, {"text", part.text}});
+      continue;
+    }
+    std::string url = "data:image/png;base64," + net::base64_encode(render::encode_png(*part.image));
+    parts.push_back({{"type", "image_url"}, {"image_url", {{"url", std::move(url)}}}});
+  }
+  return parts;
+}
+
+// choices[0].message.content, or nullopt for a reply of the wrong shape.
+std::optional<std::string> reply_text(const json& body) {
+  if (!body.is_object() || !body.contains("choices") || !body["choices"].is_array() ||
+      body["choices"].empty()) {
+    return std::nullopt;
+  }
+  const json& choice = body["choices"][0];
+  if (!choice.is_object() || !choice.contains("message") || !choice["message"].is_object()) {
+    return std::nullopt;
+  }
+  const json& content = choice["message"].value("content", json());
+  if (!content.is_string()) return std::nullopt;
+  return content.get<std::string>();
+}
+
+class OpenAiBackend final : public Backend {
+ public:
+  OpenAiBackend(const std::string& base_url, const FeedbackConfig& config)
+      : config_(config), client_(base_url, config.http), source_("openai:" + base_url) {}
+
+  FeedbackResult reflect(const EpisodeRecord& record, const std::string& history_digest,
+                         uint64_t) const override {
+    auto start = std::chrono::steady_clock::now();
+    bool freeform = config_.mode == "freeform";
+    FeedbackResult out;
+    out.provenance = {source_, config_.model, config_.mode, 0, 0, {}};
+    SchemaLimits limits = limits_for(record);
+    Prompt prompt = build_prompt(record, history_digest, freeform);
+    json request = base_request(prompt, limits, freeform);
+    for (int attempt = 1; attempt <= config_.max_attempts; ++attempt) {
+      if (seconds_since(start) > config_.deadline_s) {
+        out.failure = fmt::format("gave up after {:.1f} s (deadline_s {}) and {} attempt(s)",
+                                  seconds_since(start), config_.deadline_s, attempt - 1);
+        break;
+      }
+      out.provenance.attempts = attempt;
+      net::HttpResponse http = client_.post_json_ordered("/chat/completions", request);
+      if (!http.ok()) {
+        out.failure = http.error;  // the client already retried transport failures
+        break;
+      }
+      std::vector<Violation> violations;
+      auto text = reply_text(http.body);
+      if (!text) {
+        violations.push_back({ViolationKind::not_object, "",
+                              "server reply has no choices[0].message.content string"});
+      } else if (freeform) {
+        if (text->find_first_not_of(" \t\r\n") != std::string::npos) {
+          out.free_text = *text;
+          break;
+        }
+        violations.push_back({ViolationKind::empty_text, "", "free-form reply is empty"});
+      } else {
+        ParseResult parsed = parse_reflection(*text, limits);
+        if (parsed.reflection) {
+          out.reflection = std::move(parsed.reflection);
+          break;
+        }
+        violations = std::move(parsed.violations);
+      }
+      for (const auto& v : violations) {
+        out.provenance.validation_errors.push_back(fmt::format("attempt {}: {}", attempt,
+                                                               v.to_string()));
+      }
+      if (config_.retry_with_errors && text && attempt < config_.max_attempts) {
+        request["messages"].push_back({{"role", "assistant"}, {"content", *text}});
+        request["messages"].push_back({{"role", "user"}, {"content", retry_text(violations)}});
+      }
+    }
+    if (out.failure.empty() && !out.reflection && out.free_text.empty()) {
+      out.failure = fmt::format("no valid reflection after {} attempt(s)", config_.max_attempts);
+    }
+    out.provenance.latency_s = seconds_since(start);
+    return out;
+  }
+
+ private:
+  json base_request(const Prompt& prompt, const SchemaLimits& limits, bool freeform) const {
+    json request = {{"model", config_.model},
+                    {"temperature", config_.temperature},
+                    {"max_tokens", config_.max_tokens},
+                    {"messages",
+                     {{{"role", "system"}, {"content", prompt.system}},
+                      {{"role", "user"}, {"content", user_content(prompt)}}}}};
+    if (!freeform && config_.json_schema) {
+      request["response_format"] = {
+          {"type", "json_schema"},
+          {"json_schema",
+           {{"name", "reflection"}, {"strict", true}, {"schema", reflection_schema(limits)}}}};
+    }
+    return request;
+  }
+
+  FeedbackConfig config_;
+  net::HttpJsonClient client_;
+  std::string source_;
+};
+
+}  // namespace
+
+std::unique_ptr<Backend> make_openai_backend(const std::string& base_url,
+                                             const FeedbackConfig& config) {
+  return std::make_unique<OpenAiBackend>(base_url, config);
+}
+
+}  // namespace lagea::feedback

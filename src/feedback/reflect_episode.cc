@@ -1,0 +1,41 @@
+#include "feedback/reflect_episode.h"
+
+#include "core/error.h"
+#include "core/rng.h"
+#include "feedback/env_record.h"
+
+namespace lagea::feedback {
+
+Delivery reflect_episode(const ReflectOptions& o) {
+  if (o.policy != "expert" && o.policy != "random") {
+    fail("policy '{}' is not expert|random", o.policy);
+  }
+  auto seed = static_cast<uint64_t>(o.env.seed);
+  auto backend = make_backend(o.feedback, seed);  // fails early on a bad spec, before the episode
+  env::Environment environment(o.env);
+  environment.reset(seed);
+  bool frames = o.feedback.vlm != "builtin";
+  EpisodeRecorder recorder(environment, o.feedback.num_frames);
+  Rng policy_rng = Rng::derive(seed, 1);
+  std::vector<float> action(environment.action_dim());
+  for (int t = 0; t < environment.horizon(); ++t) {
+    if (o.policy == "expert") {
+      action = environment.expert_action();
+    } else {
+      for (float& a : action) a = static_cast<float>(policy_rng.uniform(-1, 1));
+    }
+    env::Step step = environment.step(action);
+    if (frames && recorder.wants_frame(t)) {
+      render::Image image = environment.render(o.camera, o.frame_size, o.frame_size);
+      recorder.add(step.info, &image);
+    } else {
+      recorder.add(step.info);
+    }
+  }
+  EpisodeRecord record = recorder.take();
+  Delivery d{0, record.task, record.instruction, {}};
+  d.result = backend->reflect(record, History(o.feedback.history).digest(record.task), 0);
+  return d;
+}
+
+}  // namespace lagea::feedback

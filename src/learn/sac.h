@@ -1,0 +1,87 @@
+// Soft Actor-Critic (Haarnoja et al. 2018) with a learned temperature, as in the LaGEA/FuRL
+// reference code. The algorithm reads top to bottom in sac.cc: networks, acting, update.
+// This header stays torch-free; batches and rewards come in as float arrays.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "learn/archive.h"
+#include "learn/replay_buffer.h"
+
+namespace lagea::learn {
+
+// Intra-op threads of libtorch for this process (libtorch's own default is not to be relied on;
+// with the simulator busy on the other core, 1 is fastest: platform.md).
+void set_torch_threads(int threads);
+
+struct SacConfig {
+  int hidden = 256;                   // width of both hidden layers, actor and critics (reference)
+  double actor_lr = 1e-4;             // Adam step size of the actor (reference)
+  double critic_lr = 1e-4;            // Adam step size of the twin critics (reference)
+  double alpha_lr = 1e-4;             // Adam step size of log alpha (reference)
+  double gamma = 0.99;                // discount (reference)
+  double tau = 0.01;                  // Polyak rate of the target critics, every update (reference)
+  double init_log_alpha = 0.0;        // initial log temperature, alpha = 1 (reference)
+  double target_entropy_scale = 0.5;  // target entropy = -scale * |A| = -2 for |A| = 4 (reference)
+  double min_std = 1e-3;  // std = softplus(.) + min_std keeps the Gaussian proper (reference)
+  int batch_size = 256;   // transitions per update (reference)
+
+  template <class V>
+  void visit(V& v) {
+    v("hidden", hidden, "width of both hidden layers, actor and critics (reference)");
+    v("actor_lr", actor_lr, "Adam step size of the actor (reference)");
+    v("critic_lr", critic_lr, "Adam step size of the twin critics (reference)");
+    v("alpha_lr", alpha_lr, "Adam step size of log alpha (reference)");
+    v("gamma", gamma, "discount (reference)");
+    v("tau", tau, "Polyak rate of the target critics, every update (reference)");
+    v("init_log_alpha", init_log_alpha, "initial log temperature, alpha = 1 (reference)");
+    v("target_entropy_scale", target_entropy_scale,
+      "target entropy = -scale * |A|, -2 for 4-D actions (reference)");
+    v("min_std", min_std,
+      "std = softplus(.) + min_std keeps the policy Gaussian proper (reference)");
+    v("batch_size", batch_size, "transitions per update (reference)");
+  }
+};
+
+// What one update measured, for metrics.csv.
+struct SacStats {
+  double critic_loss = 0;  // sum of both critics' mean squared TD errors
+  double actor_loss = 0;
+  double alpha_loss = 0;
+  double alpha = 0;    // temperature used in this update
+  double q_mean = 0;   // mean of both critics on the batch
+  double entropy = 0;  // -mean log pi of fresh actions on the batch
+};
+
+class Sac {
+ public:
+  // Every weight is drawn from a torch generator seeded with `seed` (no global torch RNG).
+  Sac(const SacConfig& config, int obs_dim, int action_dim, uint64_t seed);
+  ~Sac();
+  Sac(Sac&&) noexcept;
+  Sac& operator=(Sac&&) noexcept;
+
+  // Writes the action for one observation: a policy sample, or tanh(mean) if deterministic.
+  void act(std::span<const float> obs, bool deterministic, std::span<float> action);
+  // One gradient step of critics, actor and temperature, then the target update. `reward`
+  // (batch.size) replaces batch.reward so that reward shaping decides what the critic sees.
+  SacStats update(const Batch& batch, std::span<const float> reward);
+
+  // Networks, optimiser states, log alpha and generator state, as records named prefix + "...".
+  void save(ArchiveWriter& out, const std::string& prefix) const;
+  void restore(const ArchiveReader& in, const std::string& prefix);
+
+  // Every learnable and target value flattened in a fixed order, for equality checks.
+  std::vector<float> parameters() const;
+  const SacConfig& config() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lagea::learn

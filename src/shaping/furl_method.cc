@@ -1,0 +1,58 @@
+// FuRL: projection heads aligned by ranking, reward r_task + vlm_scale * cos(z_t, z_y), relay RL.
+#include <torch/torch.h>
+
+#include <optional>
+
+#include "shaping/method_base.h"
+#include "shaping/ranking.h"
+
+namespace lagea::shaping {
+namespace {
+
+class Furl : public MethodBase {
+ public:
+  Furl(const ShapingConfig& c, const Dims& d, uint64_t seed, bool use_goal)
+      : MethodBase(use_goal ? "furl" : "furl-no-goal", c, d, seed, true),
+        heads_(d, c.heads, Rng::derive(seed, kHeadStream).next_u64()),
+        ranker_(c.ranking, use_goal, Rng::derive(seed, kRankStream).next_u64()) {}
+
+  KeyFrames on_episode_end(const Episode& episode) override {
+    check_episode(episode);
+    ranker_.add_episode(episode.frame_emb, episode.success);
+    return MethodBase::on_episode_end(episode);
+  }
+
+  UpdateResult update(const Batch& batch, int64_t) override {
+    check_batch(batch, false);
+    std::optional<double> loss;
+    if (train_heads_now()) {
+      at::Tensor l =
+          ranker_.loss(heads_, heads_.text(instruction_), heads_.image(batch.frame_emb_after),
+                       batch.frame_emb_after, goal_);
+      heads_.step(l);
+      loss = l.item<double>();
+    }
+    torch::NoGradGuard no_grad;
+    at::Tensor score = heads_.image(batch.frame_emb_after).matmul(heads_.text(instruction_));
+    UpdateResult out = fuzzy_reward(batch, score);
+    if (loss) out.stats["shaping/loss_ranking"] = *loss;
+    out.stats["shaping/positives"] = static_cast<double>(ranker_.positives());
+    return out;
+  }
+
+  void save(const std::string& path) const override { heads_.save(path); }
+  void load(const std::string& path) override { heads_.load(path); }
+
+ private:
+  ProjectionHeads heads_;
+  Ranker ranker_;
+};
+
+}  // namespace
+
+std::unique_ptr<Method> make_furl(const ShapingConfig& config, const Dims& dims, uint64_t seed,
+                                  bool use_goal) {
+  return std::make_unique<Furl>(config, dims, seed, use_goal);
+}
+
+}  // namespace lagea::shaping

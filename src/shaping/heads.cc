@@ -1,0 +1,105 @@
+#include "shaping/heads.h"
+
+#include <torch/torch.h>
+
+#include <cmath>
+
+#include "core/error.h"
+#include "core/rng.h"
+
+namespace lagea::shaping {
+namespace {
+
+torch::nn::Sequential make_mlp(int64_t in, const HeadConfig& c, at::Generator& gen) {
+  torch::nn::Sequential mlp(torch::nn::Linear(in, c.hidden), torch::nn::ReLU(),
+                            torch::nn::Linear(c.hidden, c.out));
+  torch::NoGradGuard no_grad;
+  // own generator instead of torch's global one: runs are reproducible from the run seed
+  for (const auto& module : mlp->modules(false)) {
+    if (auto* linear = module->as<torch::nn::LinearImpl>()) {
+      double bound = 1.0 / std::sqrt(static_cast<double>(linear->weight.size(1)));
+      linear->weight.uniform_(-bound, bound, gen);
+      linear->bias.uniform_(-bound, bound, gen);
+    }
+  }
+  return mlp;
+}
+
+at::Tensor project(torch::nn::Sequential mlp, const at::Tensor& x) {
+  bool vector = x.dim() == 1;
+  at::Tensor rows = vector ? x.unsqueeze(0) : x;
+  at::Tensor z = torch::nn::functional::normalize(
+      mlp->forward(rows), torch::nn::functional::NormalizeFuncOptions().dim(1).eps(1e-8));
+  return vector ? z.squeeze(0) : z;
+}
+
+}  // namespace
+
+struct ProjectionHeads::Impl {
+  torch::nn::Sequential image, text, feedback;
+  std::unique_ptr<torch::optim::Adam> adam;
+};
+
+ProjectionHeads::ProjectionHeads(const Dims& dims, const HeadConfig& config, uint64_t seed)
+    : impl_(std::make_unique<Impl>()) {
+  at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(Rng(seed).next_u64());
+  impl_->image = make_mlp(dims.image, config, gen);
+  impl_->text = make_mlp(dims.text, config, gen);
+  impl_->feedback = make_mlp(dims.feedback, config, gen);
+  std::vector<at::Tensor> params;
+  for (auto* m : {&impl_->image, &impl_->text, &impl_->feedback}) {
+    for (auto& p : (*m)->parameters()) params.push_back(p);
+  }
+  impl_->adam = std::make_unique<torch::optim::Adam>(params, torch::optim::AdamOptions(config.lr));
+}
+
+ProjectionHeads::~ProjectionHeads() = default;
+ProjectionHeads::ProjectionHeads(ProjectionHeads&&) noexcept = default;
+ProjectionHeads& ProjectionHeads::operator=(ProjectionHeads&&) noexcept = default;
+
+at::Tensor ProjectionHeads::image(const at::Tensor& x) const { return project(impl_->image, x); }
+at::Tensor ProjectionHeads::text(const at::Tensor& x) const { return project(impl_->text, x); }
+at::Tensor ProjectionHeads::feedback(const at::Tensor& x) const {
+  return project(impl_->feedback, x);
+}
+
+void ProjectionHeads::step(const at::Tensor& loss) {
+  impl_->adam->zero_grad();
+  loss.backward();
+  impl_->adam->step();
+}
+
+void ProjectionHeads::save(const std::string& path) const {
+  torch::serialize::OutputArchive archive;
+  for (auto [name, m] : {std::pair{"image", &impl_->image}, std::pair{"text", &impl_->text},
+                         std::pair{"feedback", &impl_->feedback}}) {
+    torch::serialize::OutputArchive sub;
+    (*m)->save(sub);
+    archive.write(name, sub);
+  }
+  torch::serialize::OutputArchive adam;
+  impl_->adam->save(adam);
+  archive.write("adam", adam);
+  archive.save_to(path);
+}
+
+void ProjectionHeads::load(const std::string& path) {
+  // a missing file, a foreign archive and a width mismatch all surface as c10::Error
+  try {
+    torch::serialize::InputArchive archive;
+    archive.load_from(path);
+    for (auto [name, m] : {std::pair{"image", &impl_->image}, std::pair{"text", &impl_->text},
+                           std::pair{"feedback", &impl_->feedback}}) {
+      torch::serialize::InputArchive sub;
+      archive.read(name, sub);
+      (*m)->load(sub);
+    }
+    torch::serialize::InputArchive adam;
+    archive.read("adam", adam);
+    impl_->adam->load(adam);
+  } catch (const c10::Error& e) {
+    fail("cannot read projection heads from '{}': {}", path, e.what_without_backtrace());
+  }
+}
+
+}  // namespace lagea::shaping

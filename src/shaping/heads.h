@@ -1,0 +1,46 @@
+// Projection heads E_i (image), E_t (instruction), E_f (feedback): Linear(in, hidden) -> ReLU ->
+// Linear(hidden, out), outputs L2-normalised, trained by one Adam.
+#pragma once
+
+#include <ATen/core/Tensor.h>
+
+#include <cstdint>
+#include <memory>
+
+#include "shaping/config.h"
+
+namespace lagea::shaping {
+
+// Input widths of the frozen encoders.
+struct Dims {
+  int64_t image = 1024;    // LIV image embedding
+  int64_t text = 1024;     // LIV text embedding of the instruction
+  int64_t feedback = 768;  // GPT-2 embedding of the reflection
+};
+
+class ProjectionHeads {
+ public:
+  // Weights drawn from `seed` (torch's default Linear bounds, +-1/sqrt(fan_in)).
+  ProjectionHeads(const Dims& dims, const HeadConfig& config, uint64_t seed);
+  ~ProjectionHeads();
+  ProjectionHeads(ProjectionHeads&&) noexcept;
+  ProjectionHeads& operator=(ProjectionHeads&&) noexcept;
+
+  // (B x in) -> (B x out) unit rows; a 1-D input is treated as one row and returns (out).
+  at::Tensor image(const at::Tensor& x) const;
+  at::Tensor text(const at::Tensor& x) const;
+  at::Tensor feedback(const at::Tensor& x) const;
+
+  // One Adam step on `loss` (zeroes gradients first).
+  void step(const at::Tensor& loss);
+
+  // Parameters and optimiser state, for checkpoints.
+  void save(const std::string& path) const;
+  void load(const std::string& path);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lagea::shaping

@@ -1,0 +1,137 @@
+// LaGEA (paper Algorithm 1): key-frame weights per episode; per update, head alignment
+// (L_bce + L_nce, then L_sym, plus FuRL's ranking for E_t) and the shaped reward with the
+// updated heads.
+#include <torch/torch.h>
+
+#include <optional>
+
+#include "shaping/losses.h"
+#include "shaping/method_base.h"
+#include "shaping/ranking.h"
+#include "shaping/reward.h"
+
+namespace lagea::shaping {
+namespace {
+
+using Stats = std::map<std::string, double>;
+
+double mean_where(const at::Tensor& x, const at::Tensor& mask) {
+  return x.masked_select(mask).mean().item<double>();
+}
+
+class Lagea : public MethodBase {
+ public:
+  Lagea(const ShapingConfig& c, const Dims& d, uint64_t seed)
+      : MethodBase("lagea", c, d, seed, false),
+        heads_(d, c.heads, Rng::derive(seed, kHeadStream).next_u64()),
+        key_rng_(Rng::derive(seed, kKeyFrameStream)) {
+    if (c.ranking.enabled)
+      ranker_.emplace(c.ranking, true, Rng::derive(seed, kRankStream).next_u64());
+  }
+
+  float task_reward(bool success) const override { return success ? 1.0f : -1.0f; }
+  bool needs_feedback() const override { return true; }
+  void save(const std::string& path) const override { heads_.save(path); }
+  void load(const std::string& path) override { heads_.load(path); }
+
+  KeyFrames on_episode_end(const Episode& episode) override {
+    check_episode(episode);
+    MethodBase::on_episode_end(episode);
+    if (ranker_) ranker_->add_episode(episode.frame_emb, episode.success);
+    std::vector<float> s = goal_similarity(episode.frame_emb);
+    return episode_key_frames(s, config_.key_frames, key_rng_, episode.vlm_key_frames);
+  }
+
+  UpdateResult update(const Batch& batch, int64_t step) override {
+    check_batch(batch, true);
+    at::Tensor has_fb = batch.has_feedback.defined() ? batch.has_feedback.to(torch::kFloat)
+                                                     : torch::ones_like(batch.r_task);
+    Stats stats;
+    if (train_heads_now()) train_heads(batch, has_fb, step, stats);
+    torch::NoGradGuard no_grad;
+    ShapedInputs in{heads_.image(batch.frame_emb_before),
+                    heads_.image(batch.frame_emb_after),
+                    heads_.feedback(batch.feedback_emb),
+                    heads_.text(instruction_),
+                    heads_.image(goal_),
+                    batch.key_weight,
+                    has_fb,
+                    batch.r_task};
+    ShapedReward r = shaped_reward(in, success_ema_, config_.reward, config_.rho);
+    add_reward_stats(r, in, batch, has_fb, stats);
+    return {r.reward, stats};
+  }
+
+ private:
+  // s_t = cos(x_t, g) on raw embeddings, or in E_i space (key_frames.space = projected).
+  std::vector<float> goal_similarity(const at::Tensor& frames) const {
+    torch::NoGradGuard no_grad;
+    at::Tensor s = config_.key_frames.space == "projected"
+                       ? heads_.image(frames).matmul(heads_.image(goal_))
+                       : torch::cosine_similarity(frames, goal_.unsqueeze(0), 1);
+    s = s.contiguous().to(torch::kFloat);
+    return {s.data_ptr<float>(), s.data_ptr<float>() + s.numel()};
+  }
+
+  void train_heads(const Batch& b, const at::Tensor& has_fb, int64_t step, Stats& stats) {
+    const AlignConfig& a = config_.align;
+    at::Tensor z = heads_.image(b.frame_emb_after);
+    at::Tensor z_f = heads_.feedback(b.feedback_emb);
+    at::Tensor z_g = heads_.image(goal_);
+    at::Tensor y = b.success.to(torch::kFloat);
+    at::Tensor u = row_weights(b.key_weight, z, z_g, a.u_clip) * has_fb;
+    at::Tensor bce = bce_loss(feedback_psi(z, z_f), y, u, a.tau_bce);
+    at::Tensor nce = nce_loss(z_f, z, y, u, a.tau_nce);
+    at::Tensor loss = a.lambda_bce * bce + a.lambda_nce * nce;
+    stats["shaping/loss_bce"] = bce.item<double>();
+    stats["shaping/loss_nce"] = nce.item<double>();
+    if (step >= a.sym_start_step && seen_success_) {
+      at::Tensor proximity = ((z.matmul(z_g) + 1.0) / 2.0).detach();
+      SymLoss sym = sym_loss(z, z_f, b.key_weight * (0.5 + 0.5 * y) * proximity * has_fb, a);
+      loss = loss + sym.total;
+      stats["shaping/loss_sym"] = sym.total.item<double>();
+    }
+    if (ranker_) {
+      at::Tensor rank =
+          ranker_->loss(heads_, heads_.text(instruction_), z, b.frame_emb_after, goal_);
+      loss = loss + rank;
+      stats["shaping/loss_ranking"] = rank.item<double>();
+    }
+    heads_.step(loss);
+  }
+
+  static at::Tensor feedback_psi(const at::Tensor& z, const at::Tensor& z_f) {
+    return (z * z_f).sum(1);
+  }
+
+  void add_reward_stats(const ShapedReward& r, const ShapedInputs& in, const Batch& b,
+                        const at::Tensor& has_fb, Stats& stats) const {
+    stats["shaping/r_goal"] = r.r_goal.mean().item<double>();
+    stats["shaping/r_fb"] = r.r_fb.mean().item<double>();
+    stats["shaping/alpha"] = r.alpha.mean().item<double>();
+    stats["shaping/r_tilde"] = r.r_tilde.mean().item<double>();
+    stats["shaping/rho"] = r.rho;
+    stats["shaping/progress"] = r.progress;
+    stats["shaping/success_ema"] = success_ema_;
+    stats["shaping/reward_mean"] = r.reward.mean().item<double>();
+    // the paper's discrimination gap: mean <z_t, z_f> on success rows minus on failure rows
+    at::Tensor psi = feedback_psi(in.z_after, in.z_f);
+    at::Tensor fb = has_fb > 0.5, win = (b.success > 0.5).logical_and(fb);
+    at::Tensor lose = (b.success <= 0.5).logical_and(fb);
+    if (win.any().item<bool>() && lose.any().item<bool>()) {
+      stats["shaping/discrimination_gap"] = mean_where(psi, win) - mean_where(psi, lose);
+    }
+  }
+
+  ProjectionHeads heads_;
+  std::optional<Ranker> ranker_;
+  Rng key_rng_;
+};
+
+}  // namespace
+
+std::unique_ptr<Method> make_lagea(const ShapingConfig& config, const Dims& dims, uint64_t seed) {
+  return std::make_unique<Lagea>(config, dims, seed);
+}
+
+}  // namespace lagea::shaping

@@ -1,0 +1,77 @@
+// The reward methods the training loop calls: sac, liv, liv-proj, relay, furl, furl-no-goal and
+// lagea behind one interface. Per episode end the loop hands over the episode's frame embeddings
+// and gets per-step key-frame weights back; per update it hands over the SAC batch and gets the
+// reward the critic trains on, plus statistics.
+#pragma once
+
+#include <ATen/core/Tensor.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "shaping/config.h"
+#include "shaping/heads.h"
+#include "shaping/key_frames.h"
+#include "shaping/relay.h"
+
+namespace lagea::shaping {
+
+// One SAC batch of B transitions, float32 CPU tensors.
+struct Batch {
+  at::Tensor frame_emb_before;  // (B x Di) frame before the action
+  at::Tensor frame_emb_after;   // (B x Di) frame after the action
+  at::Tensor feedback_emb;      // (B x Df) the episode's reflection embedding (lagea only)
+  at::Tensor key_weight;        // (B) the step's key-frame weight w^_t (lagea only)
+  at::Tensor success;           // (B) 1 where the success test held after the action
+  at::Tensor r_task;            // (B) sparse task reward, Method::task_reward convention
+  at::Tensor has_feedback;      // (B) optional 1/0; undefined means every row has feedback
+};
+
+// A finished episode of T steps.
+struct Episode {
+  at::Tensor frame_emb;             // (T x Di) frame after each action
+  std::vector<uint8_t> success;     // (T) success test after each action
+  std::vector<int> vlm_key_frames;  // step indices the VLM cited (key_frames.mode = vlm)
+};
+
+struct UpdateResult {
+  at::Tensor reward;                    // (B) reward for the critic
+  std::map<std::string, double> stats;  // "shaping/..." scalars for the metrics log
+};
+
+class Method {
+ public:
+  virtual ~Method() = default;
+  virtual const std::string& name() const = 0;
+
+  // Goal image embedding (Di) and instruction embedding (Dt), set once before training.
+  virtual void set_goal(const at::Tensor& goal_image, const at::Tensor& instruction) = 0;
+  // Bookkeeping at episode end (success EMA, stores, relay); returns the per-step weights the
+  // loop stores with the episode's transitions (all 1 for methods without key frames).
+  virtual KeyFrames on_episode_end(const Episode& episode) = 0;
+  // Trains the method's heads on the batch (if any) and returns the reward for it.
+  virtual UpdateResult update(const Batch& batch, int64_t step) = 0;
+
+  // Sparse reward of one step: +1/-1 for lagea (paper), success - 1 for the others (FuRL).
+  virtual float task_reward(bool success) const { return success ? 0.0f : -1.0f; }
+  // Relay schedule for relay and furl*, else nullptr.
+  virtual RelaySchedule* relay() { return nullptr; }
+  // Whether the loop must query the VLM and fill Batch::feedback_emb / key_weight.
+  virtual bool needs_feedback() const { return false; }
+  // Whether the loop must render and embed frames at all (false for plain SAC).
+  virtual bool needs_frames() const { return true; }
+  // Trained state (projection heads) for checkpoints; no-ops for methods without any.
+  virtual void save(const std::string& /*path*/) const {}
+  virtual void load(const std::string& /*path*/) {}
+};
+
+// The method names make_method accepts, in the paper's table order.
+const std::vector<std::string>& method_names();
+
+// Throws lagea::Error for an unknown name.
+std::unique_ptr<Method> make_method(const std::string& name, const ShapingConfig& config,
+                                    const Dims& dims, uint64_t seed);
+
+}  // namespace lagea::shaping

@@ -1,0 +1,55 @@
+// Parts every method shares (internal to the shaping library): goal and instruction, success
+// EMA, optional relay schedule, batch checks and the "fuzzy" reward r_task + scale * score.
+#pragma once
+
+#include <optional>
+
+#include "shaping/method.h"
+
+namespace lagea::shaping {
+
+// Sub-stream ids of Rng::derive(seed, ...), one per component.
+constexpr uint64_t kRelayStream = 1;
+constexpr uint64_t kHeadStream = 2;
+constexpr uint64_t kRankStream = 3;
+constexpr uint64_t kKeyFrameStream = 4;
+
+class MethodBase : public Method {
+ public:
+  MethodBase(std::string name, const ShapingConfig& config, const Dims& dims, uint64_t seed,
+             bool relay);
+
+  const std::string& name() const override { return name_; }
+  void set_goal(const at::Tensor& goal_image, const at::Tensor& instruction) override;
+  // Updates the success EMA and relay; uniform weights.
+  KeyFrames on_episode_end(const Episode& episode) override;
+  RelaySchedule* relay() override { return relay_ ? &*relay_ : nullptr; }
+
+ protected:
+  // Throws lagea::Error naming the field whose shape does not match B or the encoder widths.
+  void check_batch(const Batch& batch, bool with_feedback) const;
+  // Throws lagea::Error unless frame_emb is (T x Di) for the T success flags.
+  void check_episode(const Episode& episode) const;
+  // Whether this update trains the heads (heads.train, every heads.every-th call); counts calls.
+  bool train_heads_now();
+  // r = r_task + vlm_scale * score, with its statistics.
+  UpdateResult fuzzy_reward(const Batch& batch, const at::Tensor& score) const;
+
+  std::string name_;
+  ShapingConfig config_;
+  Dims dims_;
+  uint64_t seed_;
+  at::Tensor goal_;         // (Di) raw goal image embedding
+  at::Tensor instruction_;  // (Dt) raw instruction embedding
+  double success_ema_ = 0.0;
+  bool seen_success_ = false;
+  int64_t updates_ = 0;
+  std::optional<RelaySchedule> relay_;
+};
+
+// Defined in furl_method.cc and lagea_method.cc.
+std::unique_ptr<Method> make_furl(const ShapingConfig& config, const Dims& dims, uint64_t seed,
+                                  bool use_goal);
+std::unique_ptr<Method> make_lagea(const ShapingConfig& config, const Dims& dims, uint64_t seed);
+
+}  // namespace lagea::shaping

@@ -1,0 +1,81 @@
+#include "shaping/ranking.h"
+
+#include <torch/torch.h>
+
+#include <algorithm>
+
+#include "shaping/losses.h"
+
+namespace lagea::shaping {
+
+void EmbeddingStore::add(const at::Tensor& rows) {
+  if (rows.size(0) == 0) return;
+  // keep only the newest `capacity_` rows of an oversized block
+  at::Tensor block = rows.size(0) > capacity_ ? rows.slice(0, rows.size(0) - capacity_) : rows;
+  reserve(std::min(capacity_, size_ + block.size(0)), block);
+  at::Tensor slots = (torch::arange(block.size(0)) + next_).remainder(capacity_);
+  data_.index_copy_(0, slots, block.detach());
+  next_ = (next_ + block.size(0)) % capacity_;
+  size_ = std::min(capacity_, size_ + block.size(0));
+}
+
+void EmbeddingStore::reserve(int64_t rows, const at::Tensor& like) {
+  int64_t have = data_.defined() ? data_.size(0) : 0;
+  if (rows <= have) return;
+  // grow by doubling: a full store is 80-160 MB, most runs never fill it
+  int64_t grown = std::min(capacity_, std::max(rows, 2 * have));
+  at::Tensor bigger = torch::empty({grown, like.size(1)}, like.options());
+  if (have > 0) bigger.slice(0, 0, have).copy_(data_);
+  data_ = bigger;
+}
+
+at::Tensor EmbeddingStore::sample(int64_t n, Rng& rng) const {
+  std::vector<int64_t> index(n);
+  for (auto& i : index) i = rng.integer(0, size_ - 1);
+  return data_.index_select(0, torch::tensor(index, torch::kLong));
+}
+
+Ranker::Ranker(const RankingConfig& config, bool use_goal, uint64_t seed)
+    : config_(config),
+      use_goal_(use_goal),
+      rng_(seed),
+      positives_(config.store_capacity),
+      negatives_(config.store_capacity) {}
+
+void Ranker::add_episode(const at::Tensor& frames, const std::vector<uint8_t>& success) {
+  std::vector<int64_t> hits, lagged;
+  for (int64_t t = 0; t < static_cast<int64_t>(success.size()); ++t) {
+    if (!success[t]) continue;
+    hits.push_back(t);
+    lagged.push_back(std::max<int64_t>(0, t - config_.lag));
+  }
+  if (hits.empty()) {
+    negatives_.add(frames);
+    return;
+  }
+  at::Tensor now = frames.index_select(0, torch::tensor(hits, torch::kLong));
+  at::Tensor before = frames.index_select(0, torch::tensor(lagged, torch::kLong));
+  positives_.add(torch::cat({now, before}, 1));
+}
+
+at::Tensor Ranker::loss(const ProjectionHeads& heads, const at::Tensor& z_y,
+                        const at::Tensor& z_after, const at::Tensor& frames_after,
+                        const at::Tensor& goal) {
+  auto score = [&](const at::Tensor& x) { return heads.image(x).matmul(z_y); };
+  if (!has_positives()) {
+    if (!use_goal_) return z_y.sum() * 0.0;
+    at::Tensor dist = (frames_after - goal).norm(2, 1);
+    return goal_ranking_loss(z_after.matmul(z_y), dist, config_.margin, config_.goal_margin);
+  }
+  at::Tensor pairs = positives_.sample(config_.sample, rng_);
+  int64_t d = pairs.size(1) / 2;
+  at::Tensor s_pos = score(pairs.slice(1, 0, d));
+  at::Tensor loss = margin_loss(s_pos, score(pairs.slice(1, d)), config_.margin);
+  if (negatives_.size() > 0) {
+    loss =
+        loss + margin_loss(s_pos, score(negatives_.sample(config_.sample, rng_)), config_.margin);
+  }
+  return loss;
+}
+
+}  // namespace lagea::shaping

@@ -1,0 +1,59 @@
+// FuRL's ranking alignment of E_i and E_t on score = cos(z_t, z_y). Before the first success,
+// batch frames nearer the goal image (raw L2) must score higher; afterwards, success frames must
+// beat both the frame `lag` steps before them and frames of failed episodes, drawn from two stores.
+#pragma once
+
+#include <ATen/core/Tensor.h>
+
+#include <vector>
+
+#include "core/rng.h"
+#include "shaping/config.h"
+#include "shaping/heads.h"
+
+namespace lagea::shaping {
+
+// Ring buffer of embedding rows, (capacity x width), grown as rows arrive.
+class EmbeddingStore {
+ public:
+  explicit EmbeddingStore(int64_t capacity) : capacity_(capacity) {}
+  void add(const at::Tensor& rows);  // (n x width)
+  int64_t size() const { return size_; }
+  // n rows drawn uniformly with replacement; store must be non-empty.
+  at::Tensor sample(int64_t n, Rng& rng) const;
+
+ private:
+  void reserve(int64_t rows, const at::Tensor& like);
+
+  int64_t capacity_;
+  int64_t size_ = 0;
+  int64_t next_ = 0;
+  at::Tensor data_;
+};
+
+class Ranker {
+ public:
+  // use_goal = false is "FuRL w/o goal image": no ranking before the first success.
+  Ranker(const RankingConfig& config, bool use_goal, uint64_t seed);
+
+  // Success frames, paired with the frame `lag` steps earlier in the same episode (clamped to the
+  // first frame), go to the positive store; all frames of an episode without success go to the
+  // negative store. Pairing here, inside one episode, avoids the reference's lag-index bug.
+  void add_episode(const at::Tensor& frames, const std::vector<uint8_t>& success);
+  bool has_positives() const { return positives_.size() > 0; }
+  int64_t positives() const { return positives_.size(); }
+
+  // The ranking loss for the current heads. `z_after` (B x d) = norm E_i of the batch's frames
+  // after the action (with gradient), `frames_after` (B x Di) and `goal` (Di) raw, `z_y` (d).
+  at::Tensor loss(const ProjectionHeads& heads, const at::Tensor& z_y, const at::Tensor& z_after,
+                  const at::Tensor& frames_after, const at::Tensor& goal);
+
+ private:
+  RankingConfig config_;
+  bool use_goal_;
+  Rng rng_;
+  EmbeddingStore positives_;  // (x_t, x_{t-lag}) concatenated: width 2 Di
+  EmbeddingStore negatives_;  // width Di
+};
+
+}  // namespace lagea::shaping

@@ -1,0 +1,57 @@
+// LaGEA's shaped reward for a batch (paper "Reward Generation", "Dynamic Reward Shaping").
+// Embeddings are unit-norm: z (B x d) frames, z_y and z_g (d) instruction and goal image,
+// z_f (B x d) each row's episode feedback.
+#pragma once
+
+#include <ATen/core/Tensor.h>
+
+#include "shaping/config.h"
+
+namespace lagea::shaping {
+
+// phi = 0.5 [tanh((0.5(<z,z_y>+1) - 0.5)/tau) + tanh((0.5(<z,z_g>+1) - 0.5)/tau)]   (B)
+at::Tensor goal_potential(const at::Tensor& z, const at::Tensor& z_y, const at::Tensor& z_g,
+                          double tau);
+// psi = <z, z_f> row by row   (B)
+at::Tensor feedback_potential(const at::Tensor& z, const at::Tensor& z_f);
+// tanh((gamma after - before) / tau)
+at::Tensor potential_delta(const at::Tensor& before, const at::Tensor& after, double gamma,
+                           double tau);
+// clip(alpha_base (1 + <z_y, z_f>) / 2, alpha_min, alpha_max)   (B)
+at::Tensor fusion_alpha(const at::Tensor& z_y, const at::Tensor& z_f, const RewardConfig& config);
+// clip((1 - alpha) r_goal + alpha r_fb, -1, 1)
+at::Tensor fuse(const at::Tensor& r_goal, const at::Tensor& r_fb, const at::Tensor& alpha);
+
+// P = max(success EMA, (fraction of rows with r_goal > 0)^2)
+double progress(double success_ema, const at::Tensor& r_goal);
+// adaptive: rho_min + (rho_max - rho_min)(1 - P); else the fixed value; times base when
+// reference_scaling
+double shaping_rho(double progress, const RhoConfig& config);
+// r_task + m rho r~, m = [r_task < 0]; the term clipped to +-clip when reference_scaling
+at::Tensor final_reward(const at::Tensor& r_task, const at::Tensor& r_tilde, double rho,
+                        const RhoConfig& config);
+
+struct ShapedInputs {
+  at::Tensor z_before, z_after;  // (B x d) frames before and after the action
+  at::Tensor z_f;                // (B x d)
+  at::Tensor z_y, z_g;           // (d)
+  at::Tensor key_weight;         // (B) w^_t
+  at::Tensor has_feedback;       // (B) 1/0: rows without feedback get alpha = 0
+  at::Tensor r_task;             // (B)
+};
+
+struct ShapedReward {
+  at::Tensor reward;   // (B) what the critic trains on
+  at::Tensor r_goal;   // (B)
+  at::Tensor r_fb;     // (B)
+  at::Tensor alpha;    // (B)
+  at::Tensor r_tilde;  // (B)
+  double progress = 0;
+  double rho = 0;
+};
+
+// The whole chain: potentials, deltas (or absolute potentials), fusion, rho, failure mask.
+ShapedReward shaped_reward(const ShapedInputs& in, double success_ema, const RewardConfig& reward,
+                           const RhoConfig& rho);
+
+}  // namespace lagea::shaping

@@ -1,0 +1,37 @@
+// reach-v2: bring the tool centre point within 5 cm of a goal in the air.
+#include <cmath>
+
+#include "tasks/metaworld/puck_task.h"
+
+namespace lagea::tasks {
+namespace {
+
+class Reach final : public mw::PuckTask {
+ public:
+  Reach()
+      : PuckTask({.name = "reach-v2",
+                  .instruction = "Reach a goal position.",
+                  .scene = "metaworld/reach.xml",
+                  .upstream_scene = "sawyer_reach_v2.xml",
+                  .hand_init_pos = {0, 0.6, 0.2},
+                  .quat_order = QuatOrder::kXyzw},
+                 {-0.1, 0.8, 0.05}, {0.1, 0.9, 0.3}) {}
+
+  bool success(const Scene& scene, const Configuration& config) const override {
+    return mw::distance(scene.gripper->tcp(*scene.physics), config.goal) <= 0.05;
+  }
+  // Reach has no object to move: 1 at the goal, falling off over ~10 cm.
+  double dense_reward(const Scene& scene, const Configuration& config) const override {
+    if (success(scene, config)) return 1.0;
+    return 1.0 - std::tanh(mw::distance(scene.gripper->tcp(*scene.physics), config.goal) / 0.1);
+  }
+  Action expert(const Scene& scene, const Configuration& config) const override {
+    return mw::move(scene.gripper->tcp(*scene.physics), config.goal, -1.0f);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Task> make_reach() { return std::make_unique<Reach>(); }
+
+}  // namespace lagea::tasks

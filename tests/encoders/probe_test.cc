@@ -1,0 +1,74 @@
+#include "encoders/probe.h"
+
+#include <gtest/gtest.h>
+
+#include "test_images.h"
+
+namespace lagea::encoders {
+namespace {
+
+// Every frame gets the same vector: no information at all.
+class ConstantEncoder final : public ImageEncoder {
+ public:
+  ConstantEncoder() : ImageEncoder("constant", 4, 64) {}
+
+ private:
+  void encode_batch(std::span<const render::Image> frames, float* out) override {
+    std::fill(out, out + frames.size() * dim(), 1.0f);
+  }
+};
+
+// Synthetic episodes: the expert's square slides to x = 40 and stays (success from step 6);
+// the random episode's square jumps about and never gets there.
+ProbeData synthetic_data() {
+  ProbeData data;
+  ProbeEpisode expert, random;
+  for (int t = 0; t < 10; ++t) {
+    const int x = std::min(40, 4 + 6 * t);
+    expert.frames.push_back(testing::scene(64, x, 20, 10));
+    expert.success.push_back(x == 40);
+    random.frames.push_back(testing::scene(64, (t * 17) % 30, (t * 11) % 40, 10));
+    random.success.push_back(false);
+  }
+  data.goal_steps = {6};
+  data.goals = {expert.frames[6]};
+  data.expert = {expert};
+  data.random = {random};
+  return data;
+}
+
+TEST(Probe, PixelsTrackTheSyntheticProgress) {
+  auto encoder = make_image_encoder({.spec = "pixels"});
+  const auto score = score_encoder(*encoder, synthetic_data());
+  EXPECT_EQ(score.spec, "pixels");
+  EXPECT_EQ(score.frames, 21);  // 10 + 10 frames and one goal image
+  EXPECT_GT(score.spearman, 0.8);  // far-off squares are all about equally unlike the goal
+  EXPECT_GT(score.auc, 0.9);
+  EXPECT_GE(score.ms_per_frame, 0.0);
+}
+
+TEST(Probe, AnUninformativeEncoderScoresChance) {
+  ConstantEncoder encoder;
+  const auto score = score_encoder(encoder, synthetic_data());
+  EXPECT_EQ(score.spearman, 0.0);
+  EXPECT_DOUBLE_EQ(score.auc, 0.5);
+}
+
+TEST(Probe, RecordsExpertAndRandomEpisodesOfATask) {
+  ProbeConfig config{.episodes = 1, .size = 16};
+  config.env.task = "reach";
+  const auto data = record_probe(config);
+  ASSERT_EQ(data.goals.size(), 1u);
+  ASSERT_EQ(data.expert.size(), 1u);
+  const auto& expert = data.expert[0];
+  EXPECT_EQ(expert.frames.size(), 501u);  // reset + 500 steps
+  EXPECT_EQ(data.random[0].frames.size(), 501u);
+  const int g = data.goal_steps[0];
+  EXPECT_TRUE(expert.success[g]);
+  EXPECT_FALSE(expert.success[g - 1]);
+  EXPECT_EQ(data.goals[0].rgb, expert.frames[g].rgb);
+  EXPECT_EQ(data.goals[0].width, 16);
+}
+
+}  // namespace
+}  // namespace lagea::encoders

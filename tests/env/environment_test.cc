@@ -1,0 +1,200 @@
+// Registry-wide environment checks: determinism (observations and frames), the fixed variant,
+// the observation layout, truncation, and clear errors for bad names, paths and actions.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "core/error.h"
+#include "env/environment.h"
+#include "tasks/registry.h"
+
+namespace lagea::env {
+namespace {
+
+class EnvTest : public ::testing::TestWithParam<std::string> {
+ protected:
+  EnvConfig config(const std::string& variant, int64_t seed = 3) const {
+    return {.task = GetParam(), .variant = variant, .seed = seed};
+  }
+};
+
+std::vector<float> random_action(Rng& rng) {
+  return {static_cast<float>(rng.uniform(-1, 1)), static_cast<float>(rng.uniform(-1, 1)),
+          static_cast<float>(rng.uniform(-1, 1)), static_cast<float>(rng.uniform(-1, 1))};
+}
+
+// Observations of `steps` random-action steps after reset(seed), and the final corner2 frame.
+std::pair<std::vector<std::vector<float>>, render::Image> run(Environment& env, uint64_t seed,
+                                                              int steps) {
+  Rng actions(99);
+  std::vector<std::vector<float>> obs{env.reset(seed).obs};
+  for (int t = 0; t < steps; ++t) obs.push_back(env.step(random_action(actions)).obs);
+  return {obs, env.render("corner2", 48, 48)};
+}
+
+TEST_P(EnvTest, SameSeedGivesIdenticalEpisodeAndFrames) {
+  Environment a(config("random")), b(config("random"));
+  const auto [obs_a, frame_a] = run(a, 11, 40);
+  const auto [obs_b, frame_b] = run(b, 11, 40);
+  EXPECT_EQ(obs_a, obs_b);  // bit-identical floats
+  EXPECT_EQ(frame_a.rgb, frame_b.rgb);
+  // The same environment, reset again with the same seed, repeats itself too.
+  EXPECT_EQ(run(a, 11, 40).first, obs_a);
+}
+
+TEST_P(EnvTest, DifferentSeedsDiffer) {
+  Environment env(config("random"));
+  const auto c1 = (env.reset(1), env.configuration());
+  const auto o1 = env.reset(1).obs;
+  const auto o2 = env.reset(2).obs;
+  EXPECT_NE(o1, o2);
+  EXPECT_FALSE(env.configuration() == c1);
+}
+
+TEST_P(EnvTest, RandomVariantResamplesAndShowsGoal) {
+  Environment env(config("random"));
+  const Step first = env.reset();
+  const auto c1 = env.configuration();
+  const Step second = env.reset();
+  EXPECT_FALSE(env.configuration() == c1);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_FLOAT_EQ(second.obs[36 + i], static_cast<float>(env.configuration().goal[i]));
+    EXPECT_FLOAT_EQ(first.obs[36 + i], static_cast<float>(c1.goal[i]));
+  }
+}
+
+TEST_P(EnvTest, FixedVariantKeepsConfigurationAndHidesGoal) {
+  Environment env(config("fixed"));
+  env.reset();  // some tasks complete the goal when placing (button: the hole site)
+  const auto c = env.configuration();
+  for (uint64_t seed : {0u, 5u, 17u}) {
+    const Step s = env.reset(seed);
+    EXPECT_TRUE(env.configuration() == c);
+    for (int i = 36; i < 39; ++i) EXPECT_EQ(s.obs[i], 0.0f);
+    EXPECT_NE(s.info.goal, (std::array<double, 3>{0, 0, 0}));  // the goal exists, just hidden
+  }
+  // The run seed decides the configuration: a different run, a different one.
+  Environment other(config("fixed", 4));
+  other.reset();
+  EXPECT_FALSE(other.configuration() == c);
+  // The suffixed name selects the variant whatever --variant says.
+  Environment named({.task = GetParam() + "-goal-hidden", .variant = "random", .seed = 3});
+  named.reset();
+  EXPECT_FALSE(named.goal_observable());
+  EXPECT_TRUE(named.configuration() == c);
+}
+
+TEST_P(EnvTest, ObservationLayout) {
+  Environment env(config("random"));
+  Step s = env.reset(2);
+  ASSERT_EQ(s.obs.size(), 39u);
+  for (int i = 0; i < 18; ++i) EXPECT_EQ(s.obs[18 + i], s.obs[i]) << "slot " << i;
+  Rng actions(5);
+  for (int t = 0; t < 5; ++t) {
+    const std::vector<float> before(s.obs.begin(), s.obs.begin() + 18);
+    s = env.step(random_action(actions));
+    EXPECT_EQ(std::vector<float>(s.obs.begin() + 18, s.obs.begin() + 36), before);
+  }
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_FLOAT_EQ(s.obs[i], static_cast<float>(s.info.hand[i]));
+    EXPECT_FLOAT_EQ(s.obs[4 + i], static_cast<float>(s.info.object[i]));
+  }
+  EXPECT_GE(s.obs[3], 0.0f);
+  EXPECT_LE(s.obs[3], 1.0f);
+  for (int i = 11; i < 18; ++i) EXPECT_EQ(s.obs[i], 0.0f) << "slot " << i;
+  double qnorm = 0;
+  for (int i = 7; i < 11; ++i) qnorm += s.obs[i] * s.obs[i];
+  if (env.task().quat_order == tasks::QuatOrder::kZero) {
+    EXPECT_EQ(qnorm, 0.0);
+  } else {
+    EXPECT_NEAR(qnorm, 1.0, 1e-4);
+  }
+}
+
+TEST_P(EnvTest, TruncatesAtHorizonAndNeverTerminates) {
+  Environment env(config("random"));
+  env.reset(0);
+  const std::vector<float> still = {0, 0, 0, -1};
+  Step s;
+  for (int t = 1; t <= env.horizon(); ++t) {
+    s = env.step(still);
+    EXPECT_FALSE(s.terminated);
+    EXPECT_EQ(s.truncated, t == env.horizon());
+    EXPECT_EQ(s.reward, s.info.success ? 0.0 : -1.0);
+  }
+  EXPECT_THROW(env.step(still), Error);
+  EXPECT_FALSE(env.reset(0).truncated);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllTasks, EnvTest, ::testing::ValuesIn(tasks::task_names()),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           for (char& ch : name) if (ch == '-') ch = '_';
+                           return name;
+                         });
+
+TEST(EnvErrors, UnknownTaskIsAClearError) {
+  try {
+    Environment env({.task = "open-the-pod-bay-doors"});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("open-the-pod-bay-doors"), std::string::npos);
+  }
+}
+
+TEST(EnvErrors, MissingAssetsDirectoryIsAClearError) {
+  try {
+    Environment env({.task = "reach", .assets = "/nonexistent/metaworld"});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/metaworld"), std::string::npos);
+  }
+}
+
+TEST(EnvErrors, BadActionsAreClearErrors) {
+  Environment env({.task = "reach"});
+  env.reset(0);
+  EXPECT_THROW(env.step(std::vector<float>{0, 0, 0}), Error);
+  EXPECT_THROW(env.step(std::vector<float>{0, NAN, 0, 0}), Error);
+}
+
+TEST(EnvReward, DenseReachRewardGrowsTowardTheGoal) {
+  Environment env({.task = "reach", .seed = 1, .reward = "dense"});
+  env.reset(1);
+  double first = env.step(env.expert_action()).reward, last = first;
+  for (int t = 0; t < 60; ++t) last = env.step(env.expert_action()).reward;
+  EXPECT_GT(last, first);
+  EXPECT_LE(last, 1.0);
+}
+
+TEST_P(EnvTest, DenseRewardIsBoundedAndOneAtSuccess) {
+  Environment env({.task = GetParam(), .seed = 2, .reward = "dense"});
+  env.reset(2);
+  bool succeeded = false;
+  for (int t = 0; t < env.horizon() && !succeeded; ++t) {
+    const Step s = env.step(env.expert_action());
+    EXPECT_GE(s.reward, 0.0);
+    EXPECT_LE(s.reward, 1.0);
+    if (s.info.success) EXPECT_EQ(s.reward, 1.0);
+    succeeded = s.info.success;
+  }
+  EXPECT_TRUE(succeeded);
+}
+
+// Upstream scenes, when the Meta-World assets are present (LAGEA_METAWORLD_ASSETS).
+TEST(EnvUpstream, LoadsAndStepsEveryTask) {
+  const char* dir = std::getenv("LAGEA_METAWORLD_ASSETS");
+  if (!dir || !std::filesystem::is_directory(dir)) GTEST_SKIP() << "LAGEA_METAWORLD_ASSETS unset";
+  for (const auto& name : tasks::task_names()) {
+    Environment env({.task = name, .assets = dir});
+    Step s = env.reset(0);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(s.info.hand[i], env.task().hand_init_pos[i], 0.02);
+    s = env.step(std::vector<float>{0, 0, 0, 0});
+    EXPECT_FALSE(s.info.success) << name;
+  }
+}
+
+}  // namespace
+}  // namespace lagea::env

@@ -1,0 +1,372 @@
+// MethodHook on a real Meta-World task with tiny settings: frames before/after each action, the
+// feedback written into an episode's rows, what each key-frame mode does to the weights, and every
+// method and ablation switch through the whole training loop.
+#include "experiments/method_hook.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <numeric>
+#include <set>
+
+#include "encoders/image_encoder.h"
+#include "experiments/trainer.h"
+#include "shaping/key_frames.h"
+
+namespace lagea::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kHorizon = env::Environment::kHorizon;
+
+// Tiny frames (16 px rendered, 8 px embedded: 192-D, the hash text width too, so liv's
+// image-text cosine is defined), tiny networks and stores.
+std::vector<std::string> tiny_sets() {
+  return {"env.task=reach",          "env.variant=fixed",
+          "hook.frame_size=16",      "image_encoder.pixels.preprocess.size=8",
+          "text_encoder.hash.dim=192", "sac.hidden=32",
+          "sac.batch_size=32",       "replay.capacity=4000",
+          "train.warmup=300",        "eval.every=100000",
+          "train.checkpoint_every=100000", "shaping.heads.hidden=32",
+          "shaping.heads.out=16",    "shaping.ranking.store_capacity=2000",
+          "shaping.ranking.sample=32"};
+}
+
+RunConfig tiny_config(const std::string& method, const std::vector<std::string>& extra = {}) {
+  RunConfig c;
+  std::vector<std::string> sets = tiny_sets();
+  sets.push_back("train.method=" + method);
+  sets.insert(sets.end(), extra.begin(), extra.end());
+  configure(c, "", sets);
+  return c;
+}
+
+fs::path test_dir() {
+  std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  for (char& ch : name) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+  fs::path dir = fs::temp_directory_path() / ("lagea_method_hook_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::vector<nlohmann::json> read_jsonl(const fs::path& path) {
+  std::ifstream in(path);
+  std::vector<nlohmann::json> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(nlohmann::json::parse(line));
+  return lines;
+}
+
+// Drives a hook through one random-action episode by hand, as the training loop does.
+class HookDriver {
+ public:
+  explicit HookDriver(const RunConfig& config, const fs::path& dir)
+      : config_(config),
+        hook_(make_hook(config, dir)),
+        env_(make_metaworld_env(config.env)),
+        buffer_({env_->obs_dim(), env_->action_dim(), hook_->frame_dim(), hook_->feedback_dim()},
+                config.replay.capacity),
+        rng_(7) {}
+
+  // Returns the episode's rows; the hook has seen its end and its feedback (drained).
+  EpisodeRows episode(int64_t id) {
+    std::vector<float> obs = env_->reset(rng_.next_u64()).obs, action(env_->action_dim());
+    hook_->on_reset(*env_);
+    std::vector<float> before(hook_->frame_dim()), after(hook_->frame_dim());
+    EpisodeRows rows{id, 0, 0, false, false};
+    for (int t = 0; t < kHorizon; ++t) {
+      for (float& a : action) a = static_cast<float>(rng_.uniform(-1, 1));
+      EnvStep s = env_->step(action);
+      hook_->on_step(*env_, s, before, after);
+      int64_t row = buffer_.add({.obs = obs, .action = action, .reward = s.reward,
+                                 .next_obs = s.obs, .success = s.success, .episode = id,
+                                 .step = t, .frame_before = before, .frame_after = after});
+      if (t == 0) rows.first_row = row;
+      obs = s.obs;
+      last_after_ = after;
+    }
+    rows.length = kHorizon;
+    hook_->on_episode_end(rows, buffer_);
+    hook_->drain(buffer_);
+    return rows;
+  }
+
+  std::vector<float> weights(const EpisodeRows& rows) const {
+    std::vector<float> w;
+    for (int t = 0; t < rows.length; ++t) w.push_back(buffer_.key_weight(rows.first_row + t));
+    return w;
+  }
+
+  ShapingHook& hook() { return *hook_; }
+  TrainEnv& env() { return *env_; }
+  learn::ReplayBuffer& buffer() { return buffer_; }
+  const std::vector<float>& last_after() const { return last_after_; }
+
+ private:
+  RunConfig config_;
+  std::unique_ptr<ShapingHook> hook_;
+  std::unique_ptr<TrainEnv> env_;
+  learn::ReplayBuffer buffer_;
+  Rng rng_;
+  std::vector<float> last_after_;
+};
+
+TEST(MethodHook, FrameBeforeIsThePreviousFrameAfter) {
+  RunConfig config = tiny_config("liv");
+  HookDriver d(config, test_dir());
+  d.episode(0);
+  // the after-frame of the last step is the embedding of what the camera sees now
+  auto encoder = encoders::make_image_encoder(config.image_encoder);
+  render::Image now = d.env().environment()->render("corner2", 16, 16);
+  auto expected = encoder->encode(now).values;
+  EXPECT_EQ(d.last_after(), expected);
+  // sample every row many times and compare row t's before with row t-1's after
+  learn::Batch batch({39, 4, d.hook().frame_dim(), 0}, 4000);
+  Rng rng(3);
+  d.buffer().sample(rng, batch);
+  int dim = d.hook().frame_dim();
+  std::map<int64_t, std::pair<std::vector<float>, std::vector<float>>> by_row;
+  for (int i = 0; i < batch.size; ++i) {
+    auto at = [&](const std::vector<float>& v) {
+      return std::vector<float>(v.begin() + i * dim, v.begin() + (i + 1) * dim);
+    };
+    by_row[batch.rows[i]] = {at(batch.frame_before), at(batch.frame_after)};
+  }
+  int compared = 0, moved = 0;
+  for (const auto& [row, frames] : by_row) {
+    moved += frames.first != frames.second;
+    auto previous = by_row.find(row - 1);
+    if (previous == by_row.end()) continue;
+    EXPECT_EQ(frames.first, previous->second.second) << "row " << row;
+    ++compared;
+  }
+  EXPECT_GT(compared, 400);
+  EXPECT_GT(moved, 10);  // the arm moves: not one frame copied into both
+}
+
+TEST(MethodHook, FeedbackEmbeddingAndSaliencyWeightsReachTheEpisodesRows) {
+  fs::path dir = test_dir();
+  HookDriver d(tiny_config("lagea"), dir);
+  EpisodeRows rows = d.episode(0);
+  auto log = read_jsonl(dir / "feedback.jsonl");
+  ASSERT_EQ(log.size(), 1u);
+  EXPECT_EQ(log[0]["episode"], 0);
+  ASSERT_TRUE(log[0]["ok"].get<bool>()) << log[0].dump();
+  EXPECT_TRUE(log[0].contains("reflection"));
+  double norm = 0;
+  for (float x : d.buffer().feedback(rows.first_row + 17)) norm += x * x;
+  EXPECT_GT(norm, 0);
+  std::vector<float> w = d.weights(rows);
+  double mean = std::accumulate(w.begin(), w.end(), 0.0) / w.size();
+  EXPECT_NEAR(mean, 1.0, 1e-4);
+  EXPECT_GT(*std::max_element(w.begin(), w.end()), 2.0);  // peaks on key frames
+  EXPECT_NEAR(w.front(), w.back(), 1e-6);                 // both endpoints are key frames
+}
+
+TEST(MethodHook, UniformKeyFramesGiveUnitWeights) {
+  HookDriver d(tiny_config("lagea", {"shaping.key_frames.mode=uniform"}), test_dir());
+  EpisodeRows rows = d.episode(0);
+  for (float w : d.weights(rows)) ASSERT_FLOAT_EQ(w, 1.0f);
+}
+
+TEST(MethodHook, EvenKeyFramesPeakAtEvenlySpacedSteps) {
+  RunConfig config = tiny_config("lagea", {"shaping.key_frames.mode=even"});
+  HookDriver d(config, test_dir());
+  std::vector<float> w = d.weights(d.episode(0));
+  float peak = *std::max_element(w.begin(), w.end());
+  auto keys = shaping::even_key_frames(kHorizon, config.shaping.key_frames.max_frames);
+  for (int k : keys) EXPECT_FLOAT_EQ(w[k], peak) << "step " << k;
+  // far from every key frame the weight is the floor's share
+  int far = (keys[0] + keys[1]) / 2;
+  EXPECT_LT(w[far], 1.0f);
+}
+
+TEST(MethodHook, VlmKeyFramesPeakWhereTheReflectionPoints) {
+  fs::path dir = test_dir();
+  HookDriver d(tiny_config("lagea", {"shaping.key_frames.mode=vlm"}), dir);
+  std::vector<float> w = d.weights(d.episode(0));
+  auto log = read_jsonl(dir / "feedback.jsonl");
+  ASSERT_EQ(log.size(), 1u);
+  auto indices = log[0]["reflection"]["key_frame_indices"].get<std::vector<int>>();
+  ASSERT_FALSE(indices.empty());
+  float peak = *std::max_element(w.begin(), w.end());
+  for (int k : indices) EXPECT_FLOAT_EQ(w[k], peak) << "step " << k;
+  int peaks = static_cast<int>(std::count(w.begin(), w.end(), peak));
+  EXPECT_EQ(peaks, static_cast<int>(indices.size()));
+}
+
+TEST(MethodHook, RewardIsFiniteAndStatsAreNamed) {
+  HookDriver d(tiny_config("lagea"), test_dir());
+  d.episode(0);
+  learn::Batch batch(d.buffer().layout(), 32);
+  Rng rng(5);
+  d.buffer().sample(rng, batch);
+  std::vector<float> reward(32);
+  std::vector<double> stats(d.hook().stat_names().size());
+  d.hook().reward(batch, 1000, reward, stats);
+  for (float r : reward) EXPECT_TRUE(std::isfinite(r));
+  auto names = d.hook().stat_names();
+  for (const char* name : {"r_goal", "r_fb", "alpha_fb", "rho", "progress", "loss_bce", "loss_nce",
+                           "fb_delivered", "fb_episodes_written"}) {
+    auto i = std::find(names.begin(), names.end(), name) - names.begin();
+    ASSERT_LT(i, static_cast<long>(names.size())) << name;
+    EXPECT_TRUE(std::isfinite(stats[i])) << name;
+  }
+  EXPECT_EQ(stats[std::find(names.begin(), names.end(), "fb_episodes_written") - names.begin()], 1);
+}
+
+TEST(MethodHook, ResumedHookContinuesTheEpisode) {
+  fs::path dir = test_dir();
+  HookDriver a(tiny_config("lagea"), dir);
+  a.episode(0);
+  learn::ArchiveWriter out((dir / "hook.ckpt").string());
+  a.hook().save(out);
+  out.commit();
+  HookDriver b(tiny_config("lagea"), dir);
+  b.hook().restore(learn::ArchiveReader((dir / "hook.ckpt").string()));
+  // the restored method trains and rewards exactly as the saved one
+  learn::Batch batch(a.buffer().layout(), 32);
+  Rng rng(5);
+  a.buffer().sample(rng, batch);
+  std::vector<float> ra(32), rb(32);
+  std::vector<double> sa(a.hook().stat_names().size()), sb(sa.size());
+  a.hook().reward(batch, 1000, ra, sa);
+  b.hook().reward(batch, 1000, rb, sb);
+  EXPECT_EQ(ra, rb);
+}
+
+// ------------------------------------------------------------------ the whole loop
+
+struct LoopCase {
+  std::string name;
+  std::string method;
+  std::vector<std::string> sets;
+};
+
+struct LoopRun {
+  CsvTable metrics;
+  std::vector<nlohmann::json> feedback;
+  TrainResult result;
+
+  std::vector<double> column(const std::string& name) const {
+    std::vector<double> v;
+    for (const auto& row : metrics.rows) v.push_back(row[metrics.column(name)]);
+    return v;
+  }
+};
+
+LoopRun run_loop(const LoopCase& c, int64_t steps) {
+  TrainOptions o;
+  o.config = tiny_config(c.method, c.sets);
+  o.config.train.steps = steps;
+  o.run_dir = test_dir();
+  o.out = nullptr;
+  o.make_hook = [dir = o.run_dir](const RunConfig& config) { return make_hook(config, dir); };
+  fs::path dir = o.run_dir;
+  TrainResult result = train(std::move(o));
+  RunDir run{dir};
+  for (const auto& f : {run.config(), run.metrics(), run.summary(), run.curve(),
+                        run.latest_checkpoint()}) {
+    EXPECT_TRUE(fs::exists(f)) << f;
+  }
+  fs::path log = dir / "feedback.jsonl";
+  return {read_csv(run.metrics()), fs::exists(log) ? read_jsonl(log) : std::vector<nlohmann::json>{},
+          result};
+}
+
+// Every episode (all have updates after the 300-step warm-up) has a finite critic loss and
+// shaped-reward mean.
+void expect_finite_training(const LoopRun& run, size_t episodes = 2) {
+  const auto& header = run.metrics.header;
+  EXPECT_EQ(std::set(header.begin(), header.end()).size(), header.size()) << "duplicate column";
+  auto critic = run.column("critic_loss"), reward = run.column("reward_mean");
+  ASSERT_EQ(critic.size(), episodes);
+  for (size_t i = 0; i < critic.size(); ++i) {
+    EXPECT_TRUE(std::isfinite(critic[i])) << "episode " << i;
+    EXPECT_TRUE(std::isfinite(reward[i])) << "episode " << i;
+  }
+}
+
+class EveryMethod : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryMethod, TrainsThreeEpisodesWithFiniteLosses) {
+  LoopRun run = run_loop({GetParam(), GetParam(), {}}, 3 * kHorizon);
+  EXPECT_EQ(run.result.steps, 3 * kHorizon);
+  expect_finite_training(run, 3);
+  // relay methods train a second, plain agent, which the checkpoint keeps beside the main one
+  bool relay = GetParam() == "relay" || GetParam().starts_with("furl");
+  learn::ArchiveReader checkpoint(RunDir{run.result.run_dir}.latest_checkpoint().string());
+  EXPECT_EQ(checkpoint.has("plain.sac"), relay);
+  if (relay) EXPECT_EQ(run.column("relay_active").back(), 1.0);
+  bool feedback = GetParam() == "lagea";
+  EXPECT_EQ(run.feedback.size(), feedback ? 3u : 0u);  // drained at the closing checkpoint
+  if (!feedback) return;
+  EXPECT_EQ(run.column("fb_episodes_written").back(), 2);  // before episode 2 ended
+  for (double l : run.column("loss_bce")) EXPECT_TRUE(std::isfinite(l));  // heads train
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod,
+                         ::testing::Values("liv", "liv-proj", "relay", "furl", "furl-no-goal",
+                                           "lagea"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
+
+TEST(Ablations, FixedRhoHoldsRhoAtItsValue) {
+  LoopRun run = run_loop({"fixed_rho", "lagea", {"shaping.rho.adaptive=false"}}, 2 * kHorizon);
+  expect_finite_training(run);
+  for (double rho : run.column("rho")) EXPECT_NEAR(rho, 0.25 * 0.5, 1e-9);  // base * fixed
+}
+
+TEST(Ablations, DropShapingZeroesTheFusedTermButKeepsRho) {
+  LoopRun run = run_loop({"drop", "lagea", {"shaping.reward.drop=true"}}, 2 * kHorizon);
+  expect_finite_training(run);
+  for (double r : run.column("r_tilde")) EXPECT_EQ(r, 0.0);
+  for (double rho : run.column("rho")) EXPECT_GT(rho, 0.0);
+}
+
+TEST(Ablations, FrozenHeadsTrainNoAlignmentLoss) {
+  LoopRun run = run_loop({"frozen", "lagea", {"shaping.heads.train=false"}}, 2 * kHorizon);
+  expect_finite_training(run);
+  // never reported (EveryMethod/lagea checks that training heads report it)
+  for (double l : run.column("loss_bce")) EXPECT_TRUE(std::isnan(l));
+}
+
+class FreeForm : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(FreeForm, FeedbackLogsFreeText) {
+  LoopRun run = run_loop({"freeform", "lagea", {GetParam()}}, 2 * kHorizon);
+  expect_finite_training(run);
+  ASSERT_EQ(run.feedback.size(), 2u);
+  for (const auto& line : run.feedback) {
+    EXPECT_FALSE(line.contains("reflection")) << line.dump();
+    EXPECT_FALSE(line.value("free_text", "").empty()) << line.dump();
+  }
+}
+
+// the ablation's key exists in the feedback and in the shaping section; either selects it
+INSTANTIATE_TEST_SUITE_P(Ablations, FreeForm,
+                         ::testing::Values("feedback.mode=freeform",
+                                           "shaping.feedback_mode=free-form"),
+                         [](const auto& info) { return std::to_string(info.index); });
+
+TEST(Ablations, AbsoluteSimilaritiesChangeTheGoalTerm) {
+  LoopRun delta = run_loop({"delta", "lagea", {}}, kHorizon);
+  LoopRun absolute = run_loop({"absolute", "lagea", {"shaping.reward.absolute=true"}}, kHorizon);
+  EXPECT_NE(delta.column("r_goal").back(), absolute.column("r_goal").back());
+}
+
+TEST(Ablations, RandomKeyFramesTrainToo) {
+  LoopRun run = run_loop({"random", "lagea", {"shaping.key_frames.mode=random"}}, 2 * kHorizon);
+  expect_finite_training(run);
+}
+
+}  // namespace
+}  // namespace lagea::experiments

@@ -1,0 +1,70 @@
+#include "experiments/run_config.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "experiments/launch.h"
+
+namespace lagea::experiments {
+namespace {
+
+std::string error_of(const std::vector<std::string>& sets) {
+  RunConfig c;
+  try {
+    configure(c, "", sets);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RunConfig, SetOverridesEveryComponent) {
+  RunConfig c;
+  configure(c, "",
+            {"sac.hidden=32", "replay.capacity=1000", "train.warmup=5", "env.reward=dense",
+             "eval.every=7"});
+  EXPECT_EQ(c.sac.hidden, 32);
+  EXPECT_EQ(c.replay.capacity, 1000);
+  EXPECT_EQ(c.train.warmup, 5);
+  EXPECT_EQ(c.env.reward, "dense");
+  EXPECT_EQ(c.eval.every, 7);
+}
+
+TEST(RunConfig, RefusesBadKeysAndValues) {
+  EXPECT_NE(error_of({"sac.hiddn=32"}).find("unknown config key 'sac.hiddn'"), std::string::npos);
+  EXPECT_NE(error_of({"sac.gamma=abc"}).find("sac.gamma"), std::string::npos);
+  EXPECT_NE(error_of({"env.reward=shaped"}).find("sparse|dense"), std::string::npos);
+  EXPECT_NE(error_of({"train.steps=0"}).find("train.steps"), std::string::npos);
+  EXPECT_NE(error_of({"sac.batch_size"}).find("key=value"), std::string::npos);
+  EXPECT_EQ(error_of({"sac.gamma=0.9"}), "");
+}
+
+TEST(RunConfig, EffectiveConfigReadsBackIdentically) {
+  RunConfig c;
+  configure(c, "", {"sac.tau=0.125", "env.task=drawer-open"});
+  std::string text = to_toml(c);
+  auto path = std::filesystem::temp_directory_path() / "lagea_run_config_test.toml";
+  write_file_atomic(path, text);
+  RunConfig back;
+  configure(back, path.string(), {});
+  EXPECT_EQ(back.sac.tau, 0.125);
+  EXPECT_EQ(back.env.task, "drawer-open");
+  EXPECT_EQ(to_toml(back), text);
+  std::filesystem::remove(path);
+}
+
+TEST(PlanTraining, FlagsWinOverSetAndResumeNeedsARun) {
+  TrainArgs a;
+  a.sets = {"train.steps=10", "env.seed=1"};
+  a.steps = 20;
+  a.run_dir = "/nonexistent/lagea-run";
+  TrainOptions o = plan_training(a);
+  EXPECT_EQ(o.config.train.steps, 20);
+  EXPECT_EQ(o.config.env.seed, 1);
+  TrainArgs r;
+  r.resume = "/nonexistent/lagea-run";
+  EXPECT_THROW(plan_training(r), Error);
+}
+
+}  // namespace
+}  // namespace lagea::experiments

@@ -1,0 +1,192 @@
+#include "experiments/trainer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "core/error.h"
+#include "experiments/launch.h"
+#include "point_mass.h"
+
+namespace lagea::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The learner tests' point mass behind the loop's environment interface.
+class PointMassEnv final : public TrainEnv {
+ public:
+  int obs_dim() const override { return testing::PointMass::kObsDim; }
+  int action_dim() const override { return testing::PointMass::kActionDim; }
+  EnvStep reset(uint64_t seed) override {
+    auto o = env_.reset(seed);
+    return {{o.begin(), o.end()}};
+  }
+  EnvStep step(std::span<const float> action) override {
+    float r = env_.step(action);
+    auto o = env_.obs();
+    return {{o.begin(), o.end()}, r, false, env_.done(), env_.success()};
+  }
+  bool fixed_goal() const override { return false; }
+
+ private:
+  testing::PointMass env_;
+};
+
+// Tiny networks and batches so hundreds of updates take about a second.
+RunConfig tiny_config(int64_t steps) {
+  RunConfig c;
+  configure(c, "",
+            {"sac.hidden=16", "sac.batch_size=16", "replay.capacity=2000", "train.warmup=50",
+             "eval.every=100", "eval.episodes_random=3", "train.checkpoint_every=1000",
+             fmt::format("train.steps={}", steps)});
+  return c;
+}
+
+class TrainerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() /
+            (std::string("lagea_trainer_") +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  TrainResult run(const fs::path& dir, int64_t steps, bool resume = false) {
+    TrainOptions o;
+    o.config = tiny_config(steps);
+    o.run_dir = dir;
+    o.resume = resume;
+    o.out = nullptr;
+    o.make_env = [](const env::EnvConfig&) { return std::make_unique<PointMassEnv>(); };
+    return train(std::move(o));
+  }
+
+  fs::path root_;
+};
+
+// Every column except the wall-clock ones, row by row; NaN (no update yet) made comparable.
+std::vector<std::vector<double>> deterministic_columns(const fs::path& csv) {
+  CsvTable t = read_csv(csv);
+  std::vector<std::vector<double>> out;
+  for (const auto& row : t.rows) {
+    std::vector<double> kept;
+    for (size_t i = 0; i < row.size(); ++i) {
+      if (t.header[i] != "sps" && t.header[i] != "wall_s") {
+        kept.push_back(std::isnan(row[i]) ? -1e300 : row[i]);
+      }
+    }
+    out.push_back(kept);
+  }
+  return out;
+}
+
+std::vector<float> agent_parameters(const fs::path& dir) {
+  RunConfig c = tiny_config(1);
+  learn::Sac agent(c.sac, testing::PointMass::kObsDim, testing::PointMass::kActionDim, 0);
+  agent.restore(learn::ArchiveReader(RunDir{dir}.latest_checkpoint().string()), "agent.");
+  return agent.parameters();
+}
+
+TEST_F(TrainerTest, WritesEveryRunDirectoryFile) {
+  RunDir dir{root_ / "run"};
+  TrainResult r = run(dir.root, 250);
+  EXPECT_EQ(r.steps, 250);
+  EXPECT_EQ(r.episodes, 12);  // 20-step episodes
+  for (const auto& f : {dir.config(), dir.metrics(), dir.eval(), dir.summary(), dir.curve(),
+                        dir.latest_checkpoint()}) {
+    EXPECT_TRUE(fs::exists(f)) << f;
+  }
+  EXPECT_EQ(read_csv(dir.metrics()).rows.size(), 12u);
+  // evaluations at 100 and 200, and the closing one at 250
+  auto eval = read_csv(dir.eval());
+  ASSERT_EQ(eval.rows.size(), 3u);
+  EXPECT_EQ(eval.rows[2][eval.column("step")], 250);
+  EXPECT_NE(read_file(dir.summary()).find("\"steps\": 250"), std::string::npos);
+  EXPECT_NE(read_file(dir.config()).find("batch_size = 16"), std::string::npos);
+}
+
+TEST_F(TrainerTest, ResumeContinuesBitIdentically) {
+  fs::path straight = root_ / "straight", split = root_ / "split";
+  run(straight, 600);
+  run(split, 310);  // stops mid-episode and before the 400 evaluation
+  EXPECT_EQ(run(split, 600, /*resume=*/true).resumed_from, 310);
+  EXPECT_EQ(agent_parameters(straight), agent_parameters(split));
+  EXPECT_EQ(deterministic_columns(RunDir{straight}.metrics()),
+            deterministic_columns(RunDir{split}.metrics()));
+  EXPECT_EQ(deterministic_columns(RunDir{straight}.eval()),
+            deterministic_columns(RunDir{split}.eval()));
+}
+
+TEST_F(TrainerTest, RefusesTruncatedCheckpointOnResume) {
+  fs::path dir = root_ / "run";
+  run(dir, 120);
+  auto ckpt = RunDir{dir}.latest_checkpoint();
+  fs::resize_file(ckpt, fs::file_size(ckpt) - 100);
+  try {
+    run(dir, 200, /*resume=*/true);
+    FAIL() << "resumed from a truncated checkpoint";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(TrainerTest, RefusesCorruptCheckpointOnResume) {
+  fs::path dir = root_ / "run";
+  run(dir, 120);
+  auto ckpt = RunDir{dir}.latest_checkpoint();
+  {
+    std::fstream f(ckpt, std::ios::in | std::ios::out | std::ios::binary);
+    auto middle = static_cast<std::streamoff>(fs::file_size(ckpt) / 2);
+    f.seekg(middle);
+    char byte = static_cast<char>(f.get() ^ 0x20);
+    f.seekp(middle);
+    f.put(byte);
+  }
+  EXPECT_THROW(run(dir, 200, /*resume=*/true), Error);
+}
+
+}  // namespace
+}  // namespace lagea::experiments
+
+namespace lagea::experiments {
+namespace {
+
+// What `lagea train --task reach --variant fixed --steps 600 ...` does, through the same library
+// calls, on the real Meta-World environment.
+TEST(TrainReach, ShortRunThroughTheCommandPathWritesEveryFile) {
+  auto root = std::filesystem::temp_directory_path() / "lagea_train_reach_test";
+  std::filesystem::remove_all(root);
+  TrainArgs args;
+  args.task = "reach";
+  args.variant = "fixed";
+  args.method = "sac";
+  args.steps = 600;
+  args.threads = 1;
+  args.run_dir = root.string();
+  args.sets = {"sac.hidden=16", "sac.batch_size=16", "train.warmup=300", "eval.every=600",
+               "replay.capacity=1000"};
+  TrainOptions options = plan_training(args);
+  options.out = nullptr;
+  TrainResult r = train(std::move(options));
+  EXPECT_EQ(r.steps, 600);
+  EXPECT_EQ(r.episodes, 1);  // 500-step episodes
+  RunDir dir{root};
+  for (const auto& f : {dir.config(), dir.metrics(), dir.eval(), dir.summary(), dir.curve(),
+                        dir.latest_checkpoint()}) {
+    EXPECT_TRUE(std::filesystem::exists(f)) << f;
+  }
+  auto metrics = read_csv(dir.metrics());
+  ASSERT_EQ(metrics.rows.size(), 1u);
+  EXPECT_EQ(metrics.rows[0][metrics.column("length")], 500);
+  EXPECT_TRUE(std::isfinite(metrics.rows[0][metrics.column("critic_loss")]));
+  EXPECT_NE(read_file(dir.config()).find("task = \"reach\""), std::string::npos);
+  // the run directory is taken now: starting it again must be refused
+  EXPECT_THROW(plan_training(args), Error);
+  std::filesystem::remove_all(root);
+}
+
+}  // namespace
+}  // namespace lagea::experiments

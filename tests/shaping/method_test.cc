@@ -1,0 +1,288 @@
+// The methods behind make_method on synthetic embeddings: conventions, switches, learning.
+#include "shaping/method.h"
+
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <filesystem>
+#include <numeric>
+
+#include "core/error.h"
+#include "shaping/ranking.h"
+
+namespace lagea::shaping {
+namespace {
+
+const Dims kDims{32, 32, 16};
+
+// Synthetic world: success frames around one direction, failures around another; each row's
+// feedback embedding depends on its episode's outcome.
+struct World {
+  at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(11);
+  at::Tensor success_frame = torch::randn({kDims.image}, gen);
+  at::Tensor failure_frame = torch::randn({kDims.image}, gen);
+  at::Tensor success_fb = torch::randn({kDims.feedback}, gen);
+  at::Tensor failure_fb = torch::randn({kDims.feedback}, gen);
+  at::Tensor goal = success_frame + 0.1 * torch::randn({kDims.image}, gen);
+  at::Tensor instruction = torch::randn({kDims.text}, gen);
+
+  at::Tensor frames(const at::Tensor& y) {
+    at::Tensor w = y.unsqueeze(1);
+    return w * success_frame + (1 - w) * failure_frame +
+           0.5 * torch::randn({y.size(0), kDims.image}, gen);
+  }
+  Batch batch(int64_t n, float success_rate, const Method& method) {
+    at::Tensor y = (torch::rand({n}, gen) < success_rate).to(torch::kFloat);
+    Batch b;
+    b.frame_emb_before = frames(y);
+    b.frame_emb_after = frames(y);
+    at::Tensor w = y.unsqueeze(1);
+    b.feedback_emb =
+        w * success_fb + (1 - w) * failure_fb + 0.1 * torch::randn({n, kDims.feedback}, gen);
+    b.key_weight = torch::ones({n});
+    b.success = y;
+    b.r_task = torch::where(y > 0.5, torch::full({n}, method.task_reward(true)),
+                            torch::full({n}, method.task_reward(false)));
+    return b;
+  }
+  Episode episode(int steps, bool succeed) {
+    Episode e;
+    at::Tensor y = torch::zeros({steps});
+    if (succeed) y.slice(0, steps / 2).fill_(1);
+    e.frame_emb = frames(y);
+    for (int t = 0; t < steps; ++t) e.success.push_back(y[t].item<float>() > 0.5f);
+    return e;
+  }
+};
+
+std::unique_ptr<Method> make(const std::string& name, World& world, ShapingConfig c = {}) {
+  auto m = make_method(name, c, kDims, 5);
+  m->set_goal(world.goal, world.instruction);
+  return m;
+}
+
+// mean <z_t, z_f> on success rows minus failure rows, as reported by lagea
+double gap(Method& m, const Batch& b) {
+  return m.update(b, 0).stats.at("shaping/discrimination_gap");
+}
+
+TEST(MakeMethod, EveryNameBuildsAndUnknownIsAnError) {
+  World w;
+  for (const auto& name : method_names()) EXPECT_EQ(make(name, w)->name(), name);
+  EXPECT_THROW(make_method("dreamer", ShapingConfig{}, kDims, 0), lagea::Error);
+}
+
+TEST(MakeMethod, ConventionsPerMethod) {
+  World w;
+  for (const auto& name : method_names()) {
+    auto m = make(name, w);
+    bool lagea = name == "lagea";
+    EXPECT_EQ(m->task_reward(true), lagea ? 1.0f : 0.0f) << name;
+    EXPECT_EQ(m->task_reward(false), -1.0f) << name;
+    EXPECT_EQ(m->needs_feedback(), lagea) << name;
+    EXPECT_EQ(m->needs_frames(), name != "sac") << name;
+    bool relay = name == "relay" || name == "furl" || name == "furl-no-goal";
+    EXPECT_EQ(m->relay() != nullptr, relay) << name;
+  }
+}
+
+TEST(Sac, RewardIsTheTaskReward) {
+  World w;
+  auto m = make_method("sac", ShapingConfig{}, kDims, 0);  // needs no goal and no frames
+  Batch b;
+  b.r_task = torch::tensor({-1.0f, 0.0f});
+  b.success = torch::tensor({0.0f, 1.0f});
+  EXPECT_TRUE(torch::equal(m->update(b, 0).reward, b.r_task));
+}
+
+TEST(Liv, TaskRewardPlusScaledEncoderCosine) {
+  World w;
+  auto m = make("liv", w);
+  Batch b = w.batch(8, 0.5f, *m);
+  at::Tensor x = b.frame_emb_after;
+  at::Tensor cos = x.matmul(w.instruction) / (x.norm(2, 1) * w.instruction.norm());
+  EXPECT_TRUE(torch::allclose(m->update(b, 0).reward, b.r_task + 0.05 * cos, 1e-5, 1e-6));
+}
+
+TEST(Liv, NeedsOneWidthForImageAndText) {
+  EXPECT_THROW(make_method("liv", ShapingConfig{}, Dims{32, 16, 16}, 0), lagea::Error);
+}
+
+TEST(Method, BadBatchShapesAndMissingGoalAreErrors) {
+  World w;
+  auto m = make("lagea", w);
+  Batch b = w.batch(8, 0.5f, *m);
+  b.frame_emb_after = torch::zeros({8, 7});
+  EXPECT_THROW(m->update(b, 0), lagea::Error);
+  auto no_goal = make_method("furl", ShapingConfig{}, kDims, 0);
+  EXPECT_THROW(no_goal->update(w.batch(8, 0.5f, *no_goal), 0), lagea::Error);
+  EXPECT_THROW(m->set_goal(torch::zeros({3}), w.instruction), lagea::Error);
+  Episode short_frames = w.episode(10, false);
+  short_frames.success.push_back(0);  // 11 flags for 10 frames
+  EXPECT_THROW(m->on_episode_end(short_frames), lagea::Error);
+}
+
+TEST(LivProj, FrozenHeadsGiveTheSameRewardEveryUpdate) {
+  World w;
+  auto m = make("liv-proj", w);
+  Batch b = w.batch(16, 0.5f, *m);
+  EXPECT_TRUE(torch::equal(m->update(b, 0).reward, m->update(b, 1).reward));
+}
+
+TEST(Lagea, EpisodeEndGivesUnitMeanKeyFrameWeights) {
+  World w;
+  auto m = make("lagea", w);
+  KeyFrames k = m->on_episode_end(w.episode(100, true));
+  ASSERT_EQ(k.weights.size(), 100u);
+  EXPECT_NEAR(std::accumulate(k.weights.begin(), k.weights.end(), 0.0) / 100, 1.0, 1e-5);
+  EXPECT_EQ(k.indices.front(), 0);
+  EXPECT_EQ(k.indices.back(), 99);
+  EXPECT_GT(*std::max_element(k.weights.begin(), k.weights.end()), 1.5f);
+  ShapingConfig uniform;
+  uniform.key_frames.mode = "uniform";
+  for (float x : make("lagea", w, uniform)->on_episode_end(w.episode(100, true)).weights) {
+    EXPECT_EQ(x, 1.0f);
+  }
+}
+
+TEST(Lagea, UpdateReportsFiniteRewardAndStatistics) {
+  World w;
+  auto m = make("lagea", w);
+  UpdateResult r = m->update(w.batch(32, 0.3f, *m), 0);
+  EXPECT_EQ(r.reward.size(0), 32);
+  EXPECT_TRUE(torch::isfinite(r.reward).all().item<bool>());
+  for (const char* key : {"shaping/loss_bce", "shaping/loss_nce", "shaping/loss_ranking",
+                          "shaping/r_goal", "shaping/r_fb", "shaping/alpha", "shaping/rho",
+                          "shaping/progress", "shaping/discrimination_gap"}) {
+    ASSERT_TRUE(r.stats.count(key)) << key;
+    EXPECT_TRUE(std::isfinite(r.stats.at(key))) << key;
+  }
+  EXPECT_FALSE(r.stats.count("shaping/loss_sym"));  // before step 25,000
+}
+
+TEST(Lagea, SymmetricLossFromItsStartStepOnceASuccessExists) {
+  World w;
+  auto m = make("lagea", w);
+  Batch b = w.batch(32, 0.3f, *m);
+  m->on_episode_end(w.episode(50, false));
+  EXPECT_FALSE(m->update(b, 30000).stats.count("shaping/loss_sym"));  // no success yet
+  m->on_episode_end(w.episode(50, true));
+  EXPECT_FALSE(m->update(b, 24999).stats.count("shaping/loss_sym"));
+  EXPECT_TRUE(m->update(b, 25000).stats.count("shaping/loss_sym"));
+}
+
+TEST(Lagea, FrozenHeadsAblationKeepsTheRewardFixed) {
+  World w;
+  ShapingConfig frozen;
+  frozen.heads.train = false;
+  auto m = make("lagea", w, frozen);
+  Batch b = w.batch(32, 0.3f, *m);
+  EXPECT_TRUE(torch::equal(m->update(b, 0).reward, m->update(b, 1).reward));
+  EXPECT_FALSE(m->update(b, 2).stats.count("shaping/loss_bce"));
+  auto trained = make("lagea", w);
+  EXPECT_FALSE(torch::equal(trained->update(b, 0).reward, trained->update(b, 1).reward));
+}
+
+TEST(Lagea, HeadsTrainOnEveryKthUpdate) {
+  World w;
+  ShapingConfig c;
+  c.heads.every = 2;
+  auto m = make("lagea", w, c);
+  Batch b = w.batch(16, 0.5f, *m);
+  for (int i = 0; i < 4; ++i)
+    EXPECT_EQ(m->update(b, i).stats.count("shaping/loss_bce"), i % 2 == 0);
+  c.heads.every = 0;
+  EXPECT_THROW(make_method("lagea", c, kDims, 0), lagea::Error);
+}
+
+TEST(Lagea, RhoAndDropSwitches) {
+  World w;
+  ShapingConfig fixed;
+  fixed.rho.adaptive = false;
+  auto m = make("lagea", w, fixed);
+  EXPECT_NEAR(m->update(w.batch(32, 0.3f, *m), 0).stats.at("shaping/rho"), 0.25 * 0.5, 1e-12);
+  ShapingConfig drop;
+  drop.reward.drop = true;
+  auto d = make("lagea", w, drop);
+  Batch b = w.batch(32, 0.3f, *d);
+  EXPECT_TRUE(torch::equal(d->update(b, 0).reward, b.r_task));
+}
+
+TEST(Lagea, AlignmentGrowsTheDiscriminationGap) {
+  World w;
+  ShapingConfig c;
+  c.ranking.enabled = false;
+  auto m = make("lagea", w, c);
+  Batch probe = w.batch(128, 0.5f, *m);
+  double before = gap(*m, probe);
+  for (int i = 0; i < 300; ++i) m->update(w.batch(64, 0.5f, *m), i);
+  double after = gap(*m, probe);
+  EXPECT_GT(after, before + 1.0) << "before " << before << " after " << after;
+}
+
+TEST(Lagea, SaveAndLoadRestoreTheHeads) {
+  World w;
+  auto trained = make("lagea", w);
+  for (int i = 0; i < 5; ++i) trained->update(w.batch(32, 0.5f, *trained), i);
+  auto dir = std::filesystem::temp_directory_path();
+  auto first = (dir / "shaping_heads_test_1.pt").string();
+  auto second = (dir / "shaping_heads_test_2.pt").string();
+  trained->save(first);
+  ShapingConfig frozen;
+  frozen.heads.train = false;  // rewards then come from the loaded heads alone
+  auto loaded = make("lagea", w, frozen), reloaded = make("lagea", w, frozen);
+  auto untouched = make("lagea", w, frozen);  // same seed, so the trained heads' initial state
+  loaded->load(first);
+  loaded->save(second);
+  reloaded->load(second);
+  Batch b = w.batch(16, 0.5f, *trained);
+  at::Tensor r = loaded->update(b, 0).reward;
+  EXPECT_TRUE(torch::equal(r, reloaded->update(b, 0).reward));
+  EXPECT_FALSE(torch::equal(r, untouched->update(b, 0).reward));
+  EXPECT_THROW(loaded->load(first + ".missing"), lagea::Error);
+  std::filesystem::remove(first);
+  std::filesystem::remove(second);
+}
+
+TEST(Furl, GoalRankingTrainsBeforeTheFirstSuccessOnlyWithTheGoalImage) {
+  World w;
+  auto with_goal = make("furl", w), no_goal = make("furl-no-goal", w);
+  Batch b = w.batch(32, 0.0f, *with_goal);
+  EXPECT_TRUE(torch::equal(no_goal->update(b, 0).reward, no_goal->update(b, 1).reward));
+  EXPECT_FALSE(torch::equal(with_goal->update(b, 0).reward, with_goal->update(b, 1).reward));
+}
+
+TEST(Furl, RankingLiftsSuccessFramesAboveFailures) {
+  World w;
+  ShapingConfig c;
+  c.ranking.sample = 64;  // keeps the test fast; the default is the SAC batch size
+  auto m = make("furl-no-goal", w, c);
+  m->on_episode_end(w.episode(100, true));
+  m->on_episode_end(w.episode(100, false));
+  auto margin = [&](int64_t step) {
+    Batch b = w.batch(64, 0.5f, *m);
+    at::Tensor score = (m->update(b, step).reward - b.r_task) / 0.05;
+    at::Tensor y = b.success > 0.5;
+    return score.masked_select(y).mean().item<double>() -
+           score.masked_select(~y).mean().item<double>();
+  };
+  double before = margin(0);
+  for (int i = 1; i < 300; ++i) margin(i);
+  EXPECT_GT(margin(300), before + 0.4);
+  EXPECT_EQ(m->relay()->positives(), 50);
+}
+
+TEST(EmbeddingStore, RingBufferKeepsTheNewestRows) {
+  EmbeddingStore store(3);
+  store.add(torch::arange(5, torch::kFloat).unsqueeze(1));  // rows 0..4: keeps 2, 3, 4
+  EXPECT_EQ(store.size(), 3);
+  Rng rng(0);
+  at::Tensor s = store.sample(200, rng);
+  EXPECT_GE(s.min().item<float>(), 2.0f);
+  EXPECT_EQ(s.max().item<float>(), 4.0f);
+  store.add(torch::full({1, 1}, 9.0f));  // overwrites the oldest (2)
+  EXPECT_GE(store.sample(200, rng).min().item<float>(), 3.0f);
+}
+
+}  // namespace
+}  // namespace lagea::shaping
