@@ -6,9 +6,10 @@
 # episode), metrics.csv (shaping statistics per episode), eval.csv, curve.png and summary.json.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+lagea=${LAGEA:-./build/lagea}
 mkdir -p runs
-./build/lagea render --scene scenes/metaworld/reach.xml --camera corner2 --size 256x256 \
+"$lagea" render --scene scenes/metaworld/reach.xml --camera corner2 --size 256x256 \
   --out runs/reach_corner2.png
 # a shorter warm-up and denser evaluation than the paper's, so the curve has points in minutes
-./build/lagea train --task reach --variant fixed --method lagea --steps 25000 \
+"$lagea" train --task reach --variant fixed --method lagea --steps 25000 \
   --set train.warmup=5000 --set eval.every=5000

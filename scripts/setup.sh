@@ -11,7 +11,7 @@ packages=(
   libtorch-dev libopenblas0-openmp python3-torch
   nlohmann-json3-dev libcli11-dev libfmt-dev libspdlog-dev libpng-dev libgif-dev
   libcpp-httplib-dev libeigen3-dev libtomlplusplus-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev zlib1g-dev
   clang libclang-rt-14-dev
 )
 sudo=""

@@ -1,8 +1,7 @@
 #include "experiments/method_hook.h"
 
-#include <torch/torch.h>
-
 #include <fmt/format.h>
+#include <torch/torch.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -27,15 +26,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Sub-streams of the run seed; the trainer uses 0..2.
+// Sub-streams of the run seed; the trainer uses 0..3.
 constexpr uint64_t kMethodStream = 11, kFeedbackStream = 12;
 
 // Columns of metrics.csv: the method's "shaping/<name>" statistics (the union over methods;
 // "alpha", the feedback share, becomes alpha_fb), then the feedback worker's counts.
 const std::vector<std::string> kShapingStats = {
-    "reward_mean", "r_goal",   "r_fb",         "alpha",        "r_tilde",   "rho",
-    "progress",    "success_ema", "vlm_score", "loss_bce",     "loss_nce",  "loss_sym",
-    "loss_ranking", "ranking_loss", "positives", "discrimination_gap", "relay_active"};
+    "reward_mean",  "r_goal",       "r_fb",      "alpha",
+    "r_tilde",      "rho",          "progress",  "success_ema",
+    "vlm_score",    "loss_bce",     "loss_nce",  "loss_sym",
+    "loss_ranking", "ranking_loss", "positives", "discrimination_gap",
+    "relay_active"};
 const std::vector<std::string> kFeedbackStats = {"fb_submitted", "fb_delivered", "fb_failed",
                                                  "fb_dropped", "fb_episodes_written"};
 
@@ -126,8 +127,8 @@ class MethodHook final : public ShapingHook {
   void on_episode_end(const EpisodeRows& rows, learn::ReplayBuffer&) override {
     auto steps = static_cast<int64_t>(episode_success_.size());
     LAGEA_CHECK(steps == rows.length);
-    shaping::Episode episode{view(episode_frames_, {steps, image_->dim()}).clone(),
-                             episode_success_, {}};
+    shaping::Episode episode{
+        view(episode_frames_, {steps, image_->dim()}).clone(), episode_success_, {}};
     // methods without feedback have unit weights, which the rows already hold
     if (!method_->needs_feedback()) {
       method_->on_episode_end(episode);
@@ -266,7 +267,8 @@ class MethodHook final : public ShapingHook {
     b.frame_emb_before = view(batch.frame_before, {n, image_->dim()});
     b.frame_emb_after = view(batch.frame_after, {n, image_->dim()});
     b.success = view(batch.success, {n});
-    b.r_task = torch::where(b.success > 0.5, method_->task_reward(true), method_->task_reward(false));
+    b.r_task =
+        torch::where(b.success > 0.5, method_->task_reward(true), method_->task_reward(false));
     if (method_->needs_feedback()) {
       b.feedback_emb = view(batch.feedback, {n, text_->dim()});
       b.key_weight = view(batch.key_weight, {n});
@@ -284,7 +286,8 @@ class MethodHook final : public ShapingHook {
     for (const auto& entry : reported) {
       const std::string& key = entry.first;
       LAGEA_CHECK(key.starts_with(kPrefix) &&
-                  std::ranges::find(kShapingStats, key.substr(kPrefix.size())) != kShapingStats.end());
+                  std::ranges::find(kShapingStats, key.substr(kPrefix.size())) !=
+                      kShapingStats.end());
     }
     for (size_t i = 0; i < kShapingStats.size(); ++i) {
       auto it = reported.find(std::string(kPrefix) + kShapingStats[i]);
@@ -312,14 +315,14 @@ class MethodHook final : public ShapingHook {
   std::unique_ptr<shaping::Method> method_;
   std::string instruction_;
   std::optional<feedback::EpisodeRecorder> recorder_template_, recorder_;
-  std::vector<float> last_frame_;          // (Di) latest frame: the next step's before-frame
-  std::vector<float> episode_frames_;      // (T x Di) frames after each action of the episode
-  std::vector<uint8_t> episode_success_;   // (T)
+  std::vector<float> last_frame_;             // (Di) latest frame: the next step's before-frame
+  std::vector<float> episode_frames_;         // (T x Di) frames after each action of the episode
+  std::vector<uint8_t> episode_success_;      // (T)
   std::vector<env::StepInfo> episode_infos_;  // (T) privileged states, to rebuild on resume
-  std::map<int64_t, Pending> pending_;     // episode id -> rows waiting for feedback
+  std::map<int64_t, Pending> pending_;        // episode id -> rows waiting for feedback
   std::unique_ptr<feedback::FeedbackLog> log_;
-  int64_t episodes_written_ = 0;           // episodes whose rows got a feedback embedding
-  std::vector<double> last_stats_;         // (kShapingStats) last reported values
+  int64_t episodes_written_ = 0;                    // episodes whose rows got a feedback embedding
+  std::vector<double> last_stats_;                  // (kShapingStats) last reported values
   std::unique_ptr<feedback::AsyncFeedback> async_;  // last member: its workers stop first
 };
 

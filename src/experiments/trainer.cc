@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
@@ -11,6 +13,7 @@
 #include "experiments/progress.h"
 #include "experiments/trainer_state.h"
 #include "learn/sac.h"
+#include "shaping/relay.h"
 
 namespace lagea::experiments {
 namespace {
@@ -19,7 +22,7 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 // Sub-streams of the run seed.
-constexpr uint64_t kLoopStream = 0, kSacStream = 1, kEvalStream = 2;
+constexpr uint64_t kLoopStream = 0, kSacStream = 1, kEvalStream = 2, kPlainStream = 3;
 
 // Set by SIGINT/SIGTERM; the loop checkpoints and returns at the next step.
 volatile std::sig_atomic_t g_stop = 0;
@@ -76,6 +79,11 @@ class Trainer {
         rng_(Rng::derive(seed_, kLoopStream)),
         progress_(o.out, config_.train.steps) {
     state_.episode_stats.assign(stats_.size(), 0.0);
+    // relay RL: a plain sparse-reward agent takes turns with the main one (method.md)
+    if (hook_->relay() != nullptr) {
+      plain_.emplace(config_.sac, layout_.obs_dim, layout_.action_dim,
+                     Rng::derive(seed_, kPlainStream).next_u64());
+    }
   }
 
   TrainResult run() {
@@ -109,6 +117,10 @@ class Trainer {
     bool random = state_.step < config_.train.warmup;
     if (random) {
       for (auto& a : action_) a = static_cast<float>(rng_.uniform(-1, 1));
+    } else if (plain_acts()) {
+      plain_->act(obs_, /*deterministic=*/false, action_);
+      double noise = hook_->relay()->noise_std();
+      for (auto& a : action_) a = std::clamp(a + float(rng_.normal(0, noise)), -1.0f, 1.0f);
     } else {
       sac_.act(obs_, /*deterministic=*/false, action_);
     }
@@ -147,6 +159,7 @@ class Trainer {
       buffer_.sample(rng_, batch_);
       hook_->reward(batch_, state_.step, reward_, stats_);
       learn::SacStats s = sac_.update(batch_, reward_);
+      if (plain_) plain_->update(batch_, batch_.reward);  // the plain agent: sparse reward
       auto& sum = state_.episode_losses;
       sum[0] += s.critic_loss, sum[1] += s.actor_loss, sum[2] += s.alpha_loss;
       sum[3] += s.alpha, sum[4] += s.q_mean, sum[5] += s.entropy;
@@ -216,6 +229,7 @@ class Trainer {
     learn::ArchiveWriter out(dir_.latest_checkpoint().string());
     save_trainer_state(out, state_, rng_, obs_, episode_actions_);
     sac_.save(out, "agent.");
+    if (plain_) plain_->save(out, "plain.");
     buffer_.save(out);
     hook_->save(out);
     out.commit();
@@ -226,6 +240,7 @@ class Trainer {
     std::vector<float> saved_obs;
     restore_trainer_state(in, state_, rng_, saved_obs, episode_actions_, layout_, stats_.size());
     sac_.restore(in, "agent.");
+    if (plain_) plain_->restore(in, "plain.");
     buffer_.restore(in);
     hook_->restore(in);
     replay_episode(saved_obs);
@@ -248,6 +263,11 @@ class Trainer {
           "observation (is the environment deterministic, and the same task and seed?)",
           dir_.latest_checkpoint().string());
     }
+  }
+
+  bool plain_acts() const {
+    const shaping::RelaySchedule* relay = plain_ ? hook_->relay() : nullptr;
+    return relay != nullptr && relay->agent_at(state_.episode_step) == shaping::Agent::kPlain;
   }
 
   double wall_s() const {
@@ -275,6 +295,7 @@ class Trainer {
   std::vector<float> obs_;                         // (obs_dim) current observation
   std::vector<float> episode_actions_;             // (episode_step x action_dim), for resume replay
   learn::Sac sac_;
+  std::optional<learn::Sac> plain_;  // relay RL's plain agent (relay, furl*), else empty
   Rng rng_;
   TrainerState state_;
   std::unique_ptr<CsvLog> metrics_, eval_log_;

@@ -9,25 +9,30 @@
 
 namespace lagea::render {
 
-void write_png(const Image& image, const std::string& path) {
+namespace {
+
+// libpng's simplified-API descriptor of an 8-bit RGB image.
+png_image rgb_descriptor(const Image& image) {
   LAGEA_CHECK(image.rgb.size() == static_cast<size_t>(image.width) * image.height * 3);
   png_image png{};
   png.version = PNG_IMAGE_VERSION;
   png.width = static_cast<png_uint_32>(image.width);
   png.height = static_cast<png_uint_32>(image.height);
   png.format = PNG_FORMAT_RGB;
+  return png;
+}
+
+}  // namespace
+
+void write_png(const Image& image, const std::string& path) {
+  png_image png = rgb_descriptor(image);
   if (!png_image_write_to_file(&png, path.c_str(), 0, image.rgb.data(), 0, nullptr)) {
     fail("cannot write PNG '{}': {}", path, png.message);
   }
 }
 
 std::vector<uint8_t> encode_png(const Image& image) {
-  LAGEA_CHECK(image.rgb.size() == static_cast<size_t>(image.width) * image.height * 3);
-  png_image png{};
-  png.version = PNG_IMAGE_VERSION;
-  png.width = static_cast<png_uint_32>(image.width);
-  png.height = static_cast<png_uint_32>(image.height);
-  png.format = PNG_FORMAT_RGB;
+  png_image png = rgb_descriptor(image);
   // fast deflate: these bytes go straight onto the wire, encoding time matters more than size
   png.flags = PNG_IMAGE_FLAG_FAST;
   // first call sizes the buffer, second writes into it

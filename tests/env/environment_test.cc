@@ -183,16 +183,33 @@ TEST_P(EnvTest, DenseRewardIsBoundedAndOneAtSuccess) {
   EXPECT_TRUE(succeeded);
 }
 
-// Upstream scenes, when the Meta-World assets are present (LAGEA_METAWORLD_ASSETS).
-TEST(EnvUpstream, LoadsAndStepsEveryTask) {
+// Upstream scenes: ../shared/assets/metaworld_v2 beside the checkout, or LAGEA_METAWORLD_ASSETS.
+std::string upstream_assets() {
   const char* dir = std::getenv("LAGEA_METAWORLD_ASSETS");
-  if (!dir || !std::filesystem::is_directory(dir)) GTEST_SKIP() << "LAGEA_METAWORLD_ASSETS unset";
+  return dir ? dir : LAGEA_DEFAULT_UPSTREAM_ASSETS;
+}
+
+TEST(EnvUpstream, LoadsAndStepsEveryTask) {
+  const std::string dir = upstream_assets();
+  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no upstream assets at " << dir;
   for (const auto& name : tasks::task_names()) {
     Environment env({.task = name, .assets = dir});
     Step s = env.reset(0);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(s.info.hand[i], env.task().hand_init_pos[i], 0.02);
     s = env.step(std::vector<float>{0, 0, 0, 0});
     EXPECT_FALSE(s.info.success) << name;
+  }
+}
+
+TEST(EnvUpstream, ExpertSucceedsOnEveryTask) {
+  const std::string dir = upstream_assets();
+  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no upstream assets at " << dir;
+  for (const auto& name : tasks::task_names()) {
+    Environment env({.task = name, .assets = dir});
+    env.reset(3);
+    Step s;
+    for (int t = 0; t < env.horizon(); ++t) s = env.step(env.expert_action());
+    EXPECT_TRUE(s.info.success) << name << " on the upstream scene, seed 3, final step";
   }
 }
 

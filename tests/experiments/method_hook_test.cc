@@ -4,12 +4,12 @@
 #include "experiments/method_hook.h"
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <numeric>
 #include <set>
 
@@ -27,13 +27,20 @@ constexpr int kHorizon = env::Environment::kHorizon;
 // Tiny frames (16 px rendered, 8 px embedded: 192-D, the hash text width too, so liv's
 // image-text cosine is defined), tiny networks and stores.
 std::vector<std::string> tiny_sets() {
-  return {"env.task=reach",          "env.variant=fixed",
-          "hook.frame_size=16",      "image_encoder.pixels.preprocess.size=8",
-          "text_encoder.hash.dim=192", "sac.hidden=32",
-          "sac.batch_size=32",       "replay.capacity=4000",
-          "train.warmup=300",        "eval.every=100000",
-          "train.checkpoint_every=100000", "shaping.heads.hidden=32",
-          "shaping.heads.out=16",    "shaping.ranking.store_capacity=2000",
+  return {"env.task=reach",
+          "env.variant=fixed",
+          "hook.frame_size=16",
+          "image_encoder.pixels.preprocess.size=8",
+          "text_encoder.hash.dim=192",
+          "sac.hidden=32",
+          "sac.batch_size=32",
+          "replay.capacity=4000",
+          "train.warmup=300",
+          "eval.every=100000",
+          "train.checkpoint_every=100000",
+          "shaping.heads.hidden=32",
+          "shaping.heads.out=16",
+          "shaping.ranking.store_capacity=2000",
           "shaping.ranking.sample=32"};
 }
 
@@ -46,12 +53,26 @@ RunConfig tiny_config(const std::string& method, const std::vector<std::string>&
   return c;
 }
 
+// Removes every test's directory when the test program ends.
+class TestDirs : public ::testing::Environment {
+ public:
+  static std::vector<fs::path>& all() {
+    static std::vector<fs::path> dirs;
+    return dirs;
+  }
+  void TearDown() override {
+    for (const auto& dir : all()) fs::remove_all(dir);
+  }
+};
+const auto* const kTestDirs = ::testing::AddGlobalTestEnvironment(new TestDirs);
+
 fs::path test_dir() {
   std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
   for (char& ch : name) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
   fs::path dir = fs::temp_directory_path() / ("lagea_method_hook_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
+  TestDirs::all().push_back(dir);
   return dir;
 }
 
@@ -83,9 +104,15 @@ class HookDriver {
       for (float& a : action) a = static_cast<float>(rng_.uniform(-1, 1));
       EnvStep s = env_->step(action);
       hook_->on_step(*env_, s, before, after);
-      int64_t row = buffer_.add({.obs = obs, .action = action, .reward = s.reward,
-                                 .next_obs = s.obs, .success = s.success, .episode = id,
-                                 .step = t, .frame_before = before, .frame_after = after});
+      int64_t row = buffer_.add({.obs = obs,
+                                 .action = action,
+                                 .reward = s.reward,
+                                 .next_obs = s.obs,
+                                 .success = s.success,
+                                 .episode = id,
+                                 .step = t,
+                                 .frame_before = before,
+                                 .frame_after = after});
       if (t == 0) rows.first_row = row;
       obs = s.obs;
       last_after_ = after;
@@ -270,13 +297,13 @@ LoopRun run_loop(const LoopCase& c, int64_t steps) {
   fs::path dir = o.run_dir;
   TrainResult result = train(std::move(o));
   RunDir run{dir};
-  for (const auto& f : {run.config(), run.metrics(), run.summary(), run.curve(),
-                        run.latest_checkpoint()}) {
+  for (const auto& f :
+       {run.config(), run.metrics(), run.summary(), run.curve(), run.latest_checkpoint()}) {
     EXPECT_TRUE(fs::exists(f)) << f;
   }
   fs::path log = dir / "feedback.jsonl";
-  return {read_csv(run.metrics()), fs::exists(log) ? read_jsonl(log) : std::vector<nlohmann::json>{},
-          result};
+  return {read_csv(run.metrics()),
+          fs::exists(log) ? read_jsonl(log) : std::vector<nlohmann::json>{}, result};
 }
 
 // Every episode (all have updates after the 300-step warm-up) has a finite critic loss and
@@ -306,7 +333,7 @@ TEST_P(EveryMethod, TrainsThreeEpisodesWithFiniteLosses) {
   bool feedback = GetParam() == "lagea";
   EXPECT_EQ(run.feedback.size(), feedback ? 3u : 0u);  // drained at the closing checkpoint
   if (!feedback) return;
-  EXPECT_EQ(run.column("fb_episodes_written").back(), 2);  // before episode 2 ended
+  EXPECT_EQ(run.column("fb_episodes_written").back(), 2);                 // before episode 2 ended
   for (double l : run.column("loss_bce")) EXPECT_TRUE(std::isfinite(l));  // heads train
 }
 

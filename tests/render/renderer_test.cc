@@ -23,37 +23,37 @@ size_t distinct_colours(const Image& image) {
   return std::unique(colours.begin(), colours.end()) - colours.begin();
 }
 
-class RendererTest : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(RendererTest, FramesAreNotBlankAndDifferBetweenCameras) {
+// Renders the two-camera scene with `backend`; true when the frames are not blank, differ
+// between cameras and have their rows top-down (sky above the lit floor).
+bool backend_renders(const char* backend) {
   auto physics = sim::Physics::from_xml(test::kTwoCameraScene);
-  Renderer renderer(physics.shared_model(), {.backend = GetParam()});
-  EXPECT_STREQ(renderer.backend(), GetParam());
+  Renderer renderer(physics.shared_model(), {.backend = backend});
   Image front = renderer.render(physics.data(), "front", 96, 64);
   Image top = renderer.render(physics.data(), "top", 96, 64);
-  ASSERT_EQ(front.width, 96);
-  ASSERT_EQ(front.height, 64);
-  ASSERT_EQ(front.rgb.size(), 96u * 64u * 3u);
-  EXPECT_GT(distinct_colours(front), 10u);
-  EXPECT_GT(distinct_colours(top), 10u);
-  EXPECT_NE(front.rgb, top.rgb);
-}
-
-TEST_P(RendererTest, RowsAreTopDown) {
-  // The front camera looks at the floor from above: sky (black, no skybox) fills the top rows
-  // and the lit floor fills the bottom rows.
-  auto physics = sim::Physics::from_xml(test::kTwoCameraScene);
-  Renderer renderer(physics.shared_model(), {.backend = GetParam()});
-  Image image = renderer.render(physics.data(), "front", 64, 64);
   auto brightness = [&](int y) {
     int sum = 0;
-    for (int x = 0; x < 64; ++x) sum += image.pixel(x, y)[0] + image.pixel(x, y)[1];
+    for (int x = 0; x < front.width; ++x) sum += front.pixel(x, y)[0] + front.pixel(x, y)[1];
     return sum;
   };
-  EXPECT_LT(brightness(0), brightness(63));
+  return std::string(renderer.backend()) == backend && front.width == 96 && front.height == 64 &&
+         front.rgb.size() == 96u * 64u * 3u && distinct_colours(front) > 10 &&
+         distinct_colours(top) > 10 && front.rgb != top.rgb && brightness(0) < brightness(63);
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, RendererTest, ::testing::Values("egl", "osmesa"));
+TEST(RendererTest, EglBackendRendersCameras) { EXPECT_TRUE(backend_renders("egl")); }
+
+TEST(RendererTest, OsMesaBackendRendersCameras) {
+  // MuJoCo binds one OpenGL library per process, so OSMesa is checked in a fresh process.
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(std::exit(backend_renders("osmesa") ? 0 : 1), ::testing::ExitedWithCode(0), "");
+}
+
+TEST(RendererTest, SecondBackendInOneProcessIsAClearError) {
+  auto physics = sim::Physics::from_xml(test::kTwoCameraScene);
+  Renderer first(physics.shared_model(), {.backend = "egl"});
+  EXPECT_THROW(Renderer(physics.shared_model(), {.backend = "osmesa"}), Error);
+  EXPECT_THROW(Renderer(physics.shared_model(), {.backend = "vulkan"}), Error);
+}
 
 TEST(RendererTest, FreeCameraPoseChangesTheFrame) {
   auto physics = sim::Physics::from_xml(test::kTwoCameraScene);
