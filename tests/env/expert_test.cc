@@ -22,7 +22,10 @@ TEST_P(ExpertTest, SucceedsAtTheFinalStep) {
 TEST_P(ExpertTest, RandomPolicyRarelySucceeds) {
   Environment env({.task = GetParam(), .variant = "random"});
   const auto summary = rollout(env, {.policy = "random", .episodes = 2, .seed = 100});
-  if (GetParam() != "reach-v2") EXPECT_EQ(summary.final_rate(), 0.0);
+  // Random flailing sometimes ends near reach's goal or bumps the drawer shut (5 % and ~33 % over
+  // 100 episodes, docs/tasks.md), as upstream; every other task stays unsolved.
+  const bool easy = GetParam() == "reach-v2" || GetParam() == "drawer-close-v2";
+  EXPECT_LE(summary.final_rate(), easy ? 0.5 : 0.0);
 }
 
 TEST_P(ExpertTest, GoalImageIsTheFirstSuccessFrame) {
