@@ -35,8 +35,7 @@ const std::vector<std::string> kShapingStats = {
     "reward_mean",  "r_goal",       "r_fb",      "alpha",
     "r_tilde",      "rho",          "progress",  "success_ema",
     "vlm_score",    "loss_bce",     "loss_nce",  "loss_sym",
-    "loss_ranking", "ranking_loss", "positives", "discrimination_gap",
-    "relay_active"};
+    "loss_ranking", "positives",    "discrimination_gap", "relay_active"};
 const std::vector<std::string> kFeedbackStats = {"fb_submitted", "fb_delivered", "fb_failed",
                                                  "fb_dropped", "fb_episodes_written"};
 
