@@ -87,9 +87,7 @@ class MethodHook final : public ShapingHook {
     instruction_ = probe.task().instruction;
     set_goal(c.env);
     if (!method_->needs_feedback()) return;
-    feedback::FeedbackConfig fb = c.feedback;
-    // the ablation has a key in both sections (shaping.feedback_mode, feedback.mode): either one
-    if (c.shaping.feedback_mode == "free-form") fb.mode = "freeform";
+    const feedback::FeedbackConfig& fb = c.feedback;
     recorder_template_.emplace(probe, fb.num_frames);
     auto backend = feedback::make_backend(fb, Rng::derive(seed, kFeedbackStream).next_u64());
     async_ = std::make_unique<feedback::AsyncFeedback>(std::move(backend), fb);

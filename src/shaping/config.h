@@ -162,7 +162,6 @@ struct RelayConfig {
 };
 
 struct ShapingConfig {
-  std::string feedback_mode = "structured";  // read by the feedback layer
   double vlm_scale = 0.05;                   // liv/relay/furl: r = r_task + vlm_scale * cos
   KeyFrameConfig key_frames;
   HeadConfig heads;
@@ -174,8 +173,6 @@ struct ShapingConfig {
 
   template <class V>
   void visit(V& v) {
-    v.choice("feedback_mode", feedback_mode, {"structured", "free-form"},
-             "free-form = ablation 'feedback quality': no schema, raw text embedded");
     v("vlm_scale", vlm_scale, "weight of the VLM cosine in the liv/relay/furl rewards (FuRL)");
     v.section("key_frames", key_frames);
     v.section("heads", heads);

@@ -366,10 +366,8 @@ TEST(Ablations, FrozenHeadsTrainNoAlignmentLoss) {
   for (double l : run.column("loss_bce")) EXPECT_TRUE(std::isnan(l));
 }
 
-class FreeForm : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(FreeForm, FeedbackLogsFreeText) {
-  LoopRun run = run_loop({"freeform", "lagea", {GetParam()}}, 2 * kHorizon);
+TEST(Ablations, FreeFormFeedbackLogsFreeText) {
+  LoopRun run = run_loop({"freeform", "lagea", {"feedback.mode=freeform"}}, 2 * kHorizon);
   expect_finite_training(run);
   ASSERT_EQ(run.feedback.size(), 2u);
   for (const auto& line : run.feedback) {
@@ -378,11 +376,6 @@ TEST_P(FreeForm, FeedbackLogsFreeText) {
   }
 }
 
-// the ablation's key exists in the feedback and in the shaping section; either selects it
-INSTANTIATE_TEST_SUITE_P(Ablations, FreeForm,
-                         ::testing::Values("feedback.mode=freeform",
-                                           "shaping.feedback_mode=free-form"),
-                         [](const auto& info) { return std::to_string(info.index); });
 
 TEST(Ablations, AbsoluteSimilaritiesChangeTheGoalTerm) {
   LoopRun delta = run_loop({"delta", "lagea", {}}, kHorizon);
