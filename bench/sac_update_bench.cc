@@ -130,8 +130,11 @@ int main(int argc, char** argv) {
     // one count per process: libtorch's thread pool is not resized cleanly once it has run
     if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) thread_counts = {std::atoi(argv[++i])};
   }
-  fmt::print("SAC update, batch 256, 256-256 MLPs: best of {} blocks of {} updates, ms/update\n",
-             blocks, kBlock);
+  const char* kernels = std::getenv("OPENBLAS_CORETYPE");
+  fmt::print(
+      "SAC update, batch 256, 256-256 MLPs: best of {} blocks of {} updates, ms/update "
+      "(OPENBLAS_CORETYPE={})\n",
+      blocks, kBlock, kernels ? kernels : "unset: detected");
   fmt::print("{:>8} {:>14} {:>14} {:>8}\n", "threads", "libtorch ms", "python ms", "ratio");
   for (int threads : thread_counts) {
     double ours = libtorch_ms(threads, blocks);

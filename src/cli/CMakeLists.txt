@@ -5,7 +5,7 @@ target_sources(lagea_cli_lib PRIVATE train_command.cc eval_command.cc plot_comma
 target_link_libraries(lagea_cli_lib PUBLIC lagea_experiments)
 target_link_libraries(lagea_cli_lib PUBLIC lagea_render lagea_env CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_link_libraries(lagea_cli_lib PUBLIC lagea_encoders)
-target_sources(lagea_cli_lib PRIVATE reflect_command.cc)
+target_sources(lagea_cli_lib PRIVATE reflect_command.cc sweep_command.cc)
 target_link_libraries(lagea_cli_lib PUBLIC lagea_feedback)
 add_executable(lagea main.cc)
 target_link_libraries(lagea PRIVATE lagea_cli_lib)

@@ -36,5 +36,6 @@ Command train_command();
 Command eval_command();
 Command plot_command();
 Command reflect_command();
+Command sweep_command();
 
 }  // namespace lagea::cli

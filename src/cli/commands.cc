@@ -13,6 +13,7 @@ const std::vector<Command>& commands() {
       eval_command(),
       plot_command(),
       reflect_command(),
+      sweep_command(),
   };
   return table;
 }

@@ -126,7 +126,7 @@ Step Environment::step(std::span<const float> action) {
   std::copy(obs.begin(), obs.begin() + 18, previous_.begin());
   StepInfo info = make_info();
   const double reward = config_.reward == "dense"
-                            ? task_->dense_reward(scene(), configuration_)
+                            ? kDenseRewardScale * task_->dense_reward(scene(), configuration_)
                             : (info.success ? 0.0 : -1.0);  // success - 1
   return {std::move(obs), reward, false, elapsed_ >= kHorizon, info};
 }

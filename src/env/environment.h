@@ -67,6 +67,9 @@ class Environment {
   static constexpr int kActionDim = 4;
   static constexpr int kHorizon = 500;
   static constexpr int kFrameSkip = 5;
+  // Dense rewards span 0..10 as upstream's shaped rewards do: SAC's temperature (alpha 1 at
+  // the start) is tuned to that scale, and a 0..1 reward is drowned by the entropy bonus.
+  static constexpr double kDenseRewardScale = 10.0;
 
   // Throws lagea::Error for an unknown task, a missing assets directory or scene.
   explicit Environment(const EnvConfig& config);

@@ -64,6 +64,35 @@ void init_uniform(torch::nn::Module& module, at::Generator& gen) {
   }
 }
 
+// A module's parameters moved into one contiguous tensor (values) with one contiguous gradient
+// (grads); each parameter becomes a view of both. Adam, zeroing and the Polyak update then run
+// as a handful of whole-network ops instead of a dozen per network: measured here, that is most
+// of libtorch's fixed per-update overhead (bench/sac_update_bench).
+struct FlatParams {
+  explicit FlatParams(torch::nn::Module& module) {
+    torch::NoGradGuard no_grad;
+    auto params = module.parameters();
+    std::vector<torch::Tensor> flat;
+    for (const auto& p : params) flat.push_back(p.detach().flatten());
+    values = torch::cat(flat).requires_grad_(true);
+    values.mutable_grad() = torch::zeros_like(values);
+    int64_t offset = 0;
+    for (auto& p : params) {
+      auto n = p.numel();
+      auto shape = p.sizes().vec();
+      p.set_(values.detach().narrow(0, offset, n).view(shape));
+      p.mutable_grad() = values.grad().narrow(0, offset, n).view(shape);
+      offset += n;
+    }
+  }
+  // Backward passes accumulate into the parameters' gradient views, so zero them once here.
+  void zero_grad() { values.mutable_grad().zero_(); }
+  torch::Tensor values;  // (number of parameters), the optimiser's one parameter
+};
+
+// Checkpoint record names of Impl::networks(), in its order.
+constexpr const char* kNetworks[] = {"actor", "critic", "target_critic"};
+
 torch::Tensor view(const std::vector<float>& v, int64_t rows) {
   return torch::from_blob(const_cast<float*>(v.data()),
                           {rows, static_cast<int64_t>(v.size()) / rows});
@@ -85,10 +114,13 @@ struct Sac::Impl {
         actor(obs_dim, action_dim, c.hidden),
         critic(obs_dim, action_dim, c.hidden),
         target_critic(obs_dim, action_dim, c.hidden),
+        actor_params((init_uniform(*actor, gen), *actor)),
+        critic_params((init_uniform(*critic, gen), *critic)),
+        target_params(*target_critic),
         log_alpha(torch::full({1}, c.init_log_alpha, torch::requires_grad())),
-        actor_opt(actor->parameters(), torch::optim::AdamOptions(c.actor_lr)),
-        critic_opt(critic->parameters(), torch::optim::AdamOptions(c.critic_lr)),
-        alpha_opt(std::vector<torch::Tensor>{log_alpha}, torch::optim::AdamOptions(c.alpha_lr)) {
+        actor_opt({actor_params.values}, torch::optim::AdamOptions(c.actor_lr)),
+        critic_opt({critic_params.values}, torch::optim::AdamOptions(c.critic_lr)),
+        alpha_opt({log_alpha}, torch::optim::AdamOptions(c.alpha_lr)) {
     if (c.hidden < 1 || c.batch_size < 1 || !(c.gamma >= 0 && c.gamma <= 1) ||
         !(c.tau > 0 && c.tau <= 1) || !(c.min_std > 0)) {
       fail(
@@ -96,28 +128,19 @@ struct Sac::Impl {
           "tau {} in (0, 1], min_std {} > 0",
           c.hidden, c.batch_size, c.gamma, c.tau, c.min_std);
     }
-    init_uniform(*actor, gen);
-    init_uniform(*critic, gen);
     torch::NoGradGuard no_grad;
-    auto online = critic->parameters(), target = target_critic->parameters();
-    for (size_t i = 0; i < online.size(); ++i) target[i].requires_grad_(false).copy_(online[i]);
+    target_params.values.requires_grad_(false).copy_(critic_params.values);
   }
 
   // target <- (1 - tau) target + tau online
   void update_target() {
     torch::NoGradGuard no_grad;
-    auto online = critic->parameters(), target = target_critic->parameters();
-    for (size_t i = 0; i < online.size(); ++i) target[i].lerp_(online[i], config.tau);
+    target_params.values.lerp_(critic_params.values, config.tau);
   }
 
-  // Every tensor a checkpoint restores, with its shape, to refuse one of another configuration.
-  std::vector<std::vector<int64_t>> shapes() const {
-    std::vector<std::vector<int64_t>> out;
-    for (auto* m : std::initializer_list<const torch::nn::Module*>{actor.get(), critic.get(),
-                                                                   target_critic.get()}) {
-      for (const auto& p : m->parameters()) out.push_back(p.sizes().vec());
-    }
-    return out;
+  // The networks' storage in a fixed order: what a checkpoint holds and parameters() returns.
+  std::vector<torch::Tensor> networks() const {
+    return {actor_params.values, critic_params.values, target_params.values};
   }
 
   // Reparameterised tanh-Gaussian sample and its log-probability (B x 1), in one place:
@@ -154,18 +177,17 @@ struct Sac::Impl {
     // critics: sum over both of the mean squared TD error
     auto q = critic(obs, action);
     auto critic_loss = (q - y.unsqueeze(0)).square().mean({1, 2}).sum();
-    critic_opt.zero_grad();
+    critic_params.zero_grad();
     critic_loss.backward();
     critic_opt.step();
 
     // actor: minimise alpha log pi(a|s) - min_j Q_j(s, a), a ~ pi fresh; gradients only into
-    // the actor (autograd::grad skips the critics' weight gradients entirely)
+    // the actor (backward with `inputs` skips the critics' weight gradients entirely)
     auto [new_action, logp] = sample(obs);
     auto q_pi = std::get<0>(critic(obs, new_action).min(0));
     auto actor_loss = (alpha * logp - q_pi).mean();
-    auto actor_params = actor->parameters();
-    auto grads = torch::autograd::grad({actor_loss}, actor_params);
-    for (size_t i = 0; i < actor_params.size(); ++i) actor_params[i].mutable_grad() = grads[i];
+    actor_params.zero_grad();
+    torch::autograd::backward({actor_loss}, {}, c10::nullopt, false, actor->parameters());
     actor_opt.step();
 
     // temperature: move entropy -log pi towards the target entropy
@@ -187,6 +209,7 @@ struct Sac::Impl {
   at::Generator gen;
   Actor actor;
   TwinCritic critic, target_critic;
+  FlatParams actor_params, critic_params, target_params;  // the networks' storage
   torch::Tensor log_alpha;  // (1)
   torch::optim::Adam actor_opt, critic_opt, alpha_opt;
 };
@@ -220,9 +243,8 @@ void Sac::save(ArchiveWriter& out, const std::string& prefix) const {
     save_into(sub);
     archive.write(key, sub);
   };
-  nested("actor", [&](auto& a) { m.actor->save(a); });
-  nested("critic", [&](auto& a) { m.critic->save(a); });
-  nested("target_critic", [&](auto& a) { m.target_critic->save(a); });
+  auto networks = m.networks();
+  for (size_t i = 0; i < networks.size(); ++i) archive.write(kNetworks[i], networks[i].detach());
   nested("actor_opt", [&](auto& a) { m.actor_opt.save(a); });
   nested("critic_opt", [&](auto& a) { m.critic_opt.save(a); });
   nested("alpha_opt", [&](auto& a) { m.alpha_opt.save(a); });
@@ -235,7 +257,6 @@ void Sac::save(ArchiveWriter& out, const std::string& prefix) const {
 
 void Sac::restore(const ArchiveReader& in, const std::string& prefix) {
   auto& m = *impl_;
-  auto expected = m.shapes();
   std::istringstream bytes(in.get(prefix + "sac"));
   torch::serialize::InputArchive archive;
   try {
@@ -245,9 +266,19 @@ void Sac::restore(const ArchiveReader& in, const std::string& prefix) {
       archive.read(key, sub);
       load_from(sub);
     };
-    nested("actor", [&](auto& a) { m.actor->load(a); });
-    nested("critic", [&](auto& a) { m.critic->load(a); });
-    nested("target_critic", [&](auto& a) { m.target_critic->load(a); });
+    auto networks = m.networks();
+    for (size_t i = 0; i < networks.size(); ++i) {
+      torch::Tensor saved;
+      archive.read(kNetworks[i], saved);
+      if (!saved.sizes().equals(networks[i].sizes())) {
+        fail(
+            "checkpoint SAC state '{}sac' has other network sizes than this configuration "
+            "(sac.hidden = {}, obs/action dims)",
+            prefix, m.config.hidden);
+      }
+      torch::NoGradGuard no_grad;
+      networks[i].copy_(saved);
+    }
     nested("actor_opt", [&](auto& a) { m.actor_opt.load(a); });
     nested("critic_opt", [&](auto& a) { m.critic_opt.load(a); });
     nested("alpha_opt", [&](auto& a) { m.alpha_opt.load(a); });
@@ -260,22 +291,12 @@ void Sac::restore(const ArchiveReader& in, const std::string& prefix) {
   } catch (const c10::Error& e) {
     fail("checkpoint SAC state '{}sac' is unreadable: {}", prefix, e.what_without_backtrace());
   }
-  if (m.shapes() != expected) {
-    fail(
-        "checkpoint SAC state '{}sac' has other network sizes than this configuration "
-        "(sac.hidden = {}, obs/action dims)",
-        prefix, m.config.hidden);
-  }
 }
 
 std::vector<float> Sac::parameters() const {
-  std::vector<torch::Tensor> parts;
-  for (auto* module : std::initializer_list<torch::nn::Module*>{
-           impl_->actor.get(), impl_->critic.get(), impl_->target_critic.get()}) {
-    for (const auto& p : module->parameters()) parts.push_back(p.detach().flatten());
-  }
-  parts.push_back(impl_->log_alpha.detach());
-  auto flat = torch::cat(parts).contiguous();
+  auto parts = impl_->networks();
+  parts.push_back(impl_->log_alpha);
+  auto flat = torch::cat(parts).detach().contiguous();
   return {flat.data_ptr<float>(), flat.data_ptr<float>() + flat.numel()};
 }
 

@@ -1,4 +1,5 @@
 // FuRL: projection heads aligned by ranking, reward r_task + vlm_scale * cos(z_t, z_y), relay RL.
+// The reward reuses the ranking update's forward pass (the heads before this update's step).
 #include <torch/torch.h>
 
 #include <optional>
@@ -25,16 +26,17 @@ class Furl : public MethodBase {
   UpdateResult update(const Batch& batch, int64_t) override {
     check_batch(batch, false);
     std::optional<double> loss;
-    if (train_heads_now()) {
-      at::Tensor l =
-          ranker_.loss(heads_, heads_.text(instruction_), heads_.image(batch.frame_emb_after),
-                       batch.frame_emb_after, goal_);
+    const bool train = train_heads_now();
+    // one forward pass for the ranking update and the reward (the heads before this Adam step)
+    std::optional<torch::NoGradGuard> no_grad;
+    if (!train) no_grad.emplace();
+    at::Tensor z_y = heads_.text(instruction_), z = heads_.image(batch.frame_emb_after);
+    if (train) {
+      at::Tensor l = ranker_.loss(heads_, z_y, z, batch.frame_emb_after, goal_);
       heads_.step(l);
       loss = l.item<double>();
     }
-    torch::NoGradGuard no_grad;
-    at::Tensor score = heads_.image(batch.frame_emb_after).matmul(heads_.text(instruction_));
-    UpdateResult out = fuzzy_reward(batch, score);
+    UpdateResult out = fuzzy_reward(batch, z.detach().matmul(z_y.detach()));
     if (loss) out.stats["shaping/loss_ranking"] = *loss;
     out.stats["shaping/positives"] = static_cast<double>(ranker_.positives());
     return out;

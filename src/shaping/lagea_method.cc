@@ -1,6 +1,6 @@
 // LaGEA (paper Algorithm 1): key-frame weights per episode; per update, head alignment
-// (L_bce + L_nce, then L_sym, plus FuRL's ranking for E_t) and the shaped reward with the
-// updated heads.
+// (L_bce + L_nce, then L_sym, plus FuRL's ranking for E_t) and the shaped reward from the same
+// forward pass of the heads.
 #include <torch/torch.h>
 
 #include <optional>
@@ -47,16 +47,11 @@ class Lagea : public MethodBase {
     at::Tensor has_fb = batch.has_feedback.defined() ? batch.has_feedback.to(torch::kFloat)
                                                      : torch::ones_like(batch.r_task);
     Stats stats;
-    if (train_heads_now()) train_heads(batch, has_fb, step, stats);
+    const bool train = train_heads_now();
+    ShapedInputs in = project(batch, has_fb, train);
+    if (train) train_heads(batch, in, step, stats);
     torch::NoGradGuard no_grad;
-    ShapedInputs in{heads_.image(batch.frame_emb_before),
-                    heads_.image(batch.frame_emb_after),
-                    heads_.feedback(batch.feedback_emb),
-                    heads_.text(instruction_),
-                    heads_.image(goal_),
-                    batch.key_weight,
-                    has_fb,
-                    batch.r_task};
+    for (auto* z : {&in.z_before, &in.z_after, &in.z_f, &in.z_y, &in.z_g}) *z = z->detach();
     ShapedReward r = shaped_reward(in, success_ema_, config_.reward, config_.rho);
     add_reward_stats(r, in, batch, has_fb, stats);
     return {r.reward, stats};
@@ -73,13 +68,28 @@ class Lagea : public MethodBase {
     return {s.data_ptr<float>(), s.data_ptr<float>() + s.numel()};
   }
 
-  void train_heads(const Batch& b, const at::Tensor& has_fb, int64_t step, Stats& stats) {
+  // The batch in head space. The head update and the shaped reward share this one forward
+  // pass, so the reward sees the heads as they were before this update's Adam step (one step of
+  // lr 1e-4 apart from "after"; half the head forwards of recomputing: bench/ in README).
+  // Only the rows the alignment losses use carry gradients.
+  ShapedInputs project(const Batch& b, const at::Tensor& has_fb, bool train) const {
+    std::optional<torch::NoGradGuard> no_grad;
+    if (!train) no_grad.emplace();
+    at::Tensor z_before;
+    {
+      torch::NoGradGuard before_is_never_trained;
+      z_before = heads_.image(b.frame_emb_before);
+    }
+    return {z_before,         heads_.image(b.frame_emb_after), heads_.feedback(b.feedback_emb),
+            heads_.text(instruction_), heads_.image(goal_),       b.key_weight,
+            has_fb,           b.r_task};
+  }
+
+  void train_heads(const Batch& b, const ShapedInputs& in, int64_t step, Stats& stats) {
     const AlignConfig& a = config_.align;
-    at::Tensor z = heads_.image(b.frame_emb_after);
-    at::Tensor z_f = heads_.feedback(b.feedback_emb);
-    at::Tensor z_g = heads_.image(goal_);
+    const at::Tensor &z = in.z_after, &z_f = in.z_f, &z_g = in.z_g;
     at::Tensor y = b.success.to(torch::kFloat);
-    at::Tensor u = row_weights(b.key_weight, z, z_g, a.u_clip) * has_fb;
+    at::Tensor u = row_weights(b.key_weight, z, z_g, a.u_clip) * in.has_feedback;
     at::Tensor bce = bce_loss(feedback_psi(z, z_f), y, u, a.tau_bce);
     at::Tensor nce = nce_loss(z_f, z, y, u, a.tau_nce);
     at::Tensor loss = a.lambda_bce * bce + a.lambda_nce * nce;
@@ -87,13 +97,13 @@ class Lagea : public MethodBase {
     stats["shaping/loss_nce"] = nce.item<double>();
     if (step >= a.sym_start_step && seen_success_) {
       at::Tensor proximity = ((z.matmul(z_g) + 1.0) / 2.0).detach();
-      SymLoss sym = sym_loss(z, z_f, b.key_weight * (0.5 + 0.5 * y) * proximity * has_fb, a);
+      SymLoss sym =
+          sym_loss(z, z_f, b.key_weight * (0.5 + 0.5 * y) * proximity * in.has_feedback, a);
       loss = loss + sym.total;
       stats["shaping/loss_sym"] = sym.total.item<double>();
     }
     if (ranker_) {
-      at::Tensor rank =
-          ranker_->loss(heads_, heads_.text(instruction_), z, b.frame_emb_after, goal_);
+      at::Tensor rank = ranker_->loss(heads_, in.z_y, z, b.frame_emb_after, goal_);
       loss = loss + rank;
       stats["shaping/loss_ranking"] = rank.item<double>();
     }

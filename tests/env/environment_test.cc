@@ -166,7 +166,7 @@ TEST(EnvReward, DenseReachRewardGrowsTowardTheGoal) {
   double first = env.step(env.expert_action()).reward, last = first;
   for (int t = 0; t < 60; ++t) last = env.step(env.expert_action()).reward;
   EXPECT_GT(last, first);
-  EXPECT_LE(last, 1.0);
+  EXPECT_LE(last, Environment::kDenseRewardScale);
 }
 
 TEST_P(EnvTest, DenseRewardIsBoundedAndOneAtSuccess) {
@@ -176,8 +176,8 @@ TEST_P(EnvTest, DenseRewardIsBoundedAndOneAtSuccess) {
   for (int t = 0; t < env.horizon() && !succeeded; ++t) {
     const Step s = env.step(env.expert_action());
     EXPECT_GE(s.reward, 0.0);
-    EXPECT_LE(s.reward, 1.0);
-    if (s.info.success) EXPECT_EQ(s.reward, 1.0);
+    EXPECT_LE(s.reward, Environment::kDenseRewardScale);
+    if (s.info.success) EXPECT_EQ(s.reward, Environment::kDenseRewardScale);
     succeeded = s.info.success;
   }
   EXPECT_TRUE(succeeded);

@@ -20,10 +20,12 @@ class Reach final : public mw::PuckTask {
   bool success(const Scene& scene, const Configuration& config) const override {
     return mw::distance(scene.gripper->tcp(*scene.physics), config.goal) <= 0.05;
   }
-  // Reach has no object to move: 1 at the goal, falling off over ~10 cm.
+  // Reach has no object to move: 1 at the goal, 0.5 at 10 cm, 0.1 at 30 cm (about the farthest
+  // start). The long (Cauchy) tail keeps a gradient everywhere, as upstream's long_tail tolerance.
   double dense_reward(const Scene& scene, const Configuration& config) const override {
     if (success(scene, config)) return 1.0;
-    return 1.0 - std::tanh(mw::distance(scene.gripper->tcp(*scene.physics), config.goal) / 0.1);
+    const double d = mw::distance(scene.gripper->tcp(*scene.physics), config.goal) / 0.1;
+    return 1.0 / (1.0 + d * d);
   }
   Action expert(const Scene& scene, const Configuration& config) const override {
     return mw::move(scene.gripper->tcp(*scene.physics), config.goal, -1.0f);

@@ -1,0 +1,261 @@
+#include "experiments/sweep.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <fcntl.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstring>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "experiments/run_dir.h"
+#include "shaping/method.h"
+#include "tasks/registry.h"
+
+extern char** environ;
+
+namespace lagea::experiments {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+volatile std::sig_atomic_t g_sweep_stop = 0;
+void request_sweep_stop(int) { g_sweep_stop = 1; }
+
+void check_plan(const SweepPlan& p) {
+  if (p.methods.empty() || p.tasks.empty() || p.seeds.empty()) {
+    fail("a sweep needs at least one method, task and seed");
+  }
+  if (p.steps < 1) fail("sweep --steps {} must be at least 1", p.steps);
+  if (p.jobs < 1) fail("sweep --jobs {} must be at least 1", p.jobs);
+  if (p.program.empty()) fail("sweep: no lagea program to run");
+  if (p.variant != "fixed" && p.variant != "random") {
+    fail("variant '{}' is invalid (expected fixed or random)", p.variant);
+  }
+  const auto& known = shaping::method_names();
+  for (const auto& m : p.methods) {
+    if (std::find(known.begin(), known.end(), m) == known.end()) {
+      fail("unknown method '{}' (expected one of: {})", m, fmt::join(known, ", "));
+    }
+  }
+  for (const auto& t : p.tasks) tasks::resolve_task_name(t);  // throws for an unknown task
+  for (int64_t s : p.seeds) {
+    if (s < 0) fail("sweep seed {} must be >= 0", s);
+  }
+}
+
+// summary.json of a run, or null when there is none yet.
+nlohmann::json read_summary(const fs::path& dir) {
+  RunDir run{dir};
+  if (!fs::exists(run.summary())) return nullptr;
+  return nlohmann::json::parse(read_file(run.summary()));
+}
+
+bool finished(const SweepRun& r) {
+  auto s = read_summary(r.dir);
+  return !s.is_null() && !s.value("interrupted", true);
+}
+
+std::vector<std::string> child_args(const SweepPlan& p, const SweepRun& r) {
+  std::vector<std::string> args = {p.program, "train"};
+  if (fs::exists(RunDir{r.dir}.latest_checkpoint())) {
+    args.insert(args.end(), {"--resume", r.dir.string()});
+  } else {
+    // a run that died before its first checkpoint starts over
+    fs::remove_all(r.dir);
+    args.insert(args.end(), {"--task", r.task, "--variant", p.variant, "--method", r.method,
+                             "--seed", std::to_string(r.seed), "--run-dir", r.dir.string()});
+    for (const auto& s : p.sets) args.insert(args.end(), {"--set", s});
+  }
+  // the steps and the thread count are the sweep's, also when resuming
+  args.insert(args.end(), {"--steps", std::to_string(p.steps), "--threads", "1"});
+  return args;
+}
+
+// Starts `lagea train ...` with stdout and stderr appended to <dir>.log.
+pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  posix_spawn_file_actions_addopen(&files, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_adddup2(&files, 1, 2);
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  int rc = posix_spawn(&pid, args[0].c_str(), &files, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&files);
+  if (rc != 0) fail("cannot start '{}': {}", args[0], std::strerror(rc));
+  return pid;
+}
+
+std::string exit_text(int status) {
+  if (WIFSIGNALED(status)) return fmt::format("killed by signal {}", WTERMSIG(status));
+  return fmt::format("exit status {}", WEXITSTATUS(status));
+}
+
+std::string label(const SweepRun& r) { return fmt::format("{} {} seed {}", r.task, r.method, r.seed); }
+
+struct Stats {
+  double mean = 0, std = 0;
+};
+Stats mean_std(const std::vector<double>& x) {
+  Stats s;
+  if (x.empty()) return s;
+  for (double v : x) s.mean += v / x.size();
+  for (double v : x) s.std += (v - s.mean) * (v - s.mean) / x.size();
+  s.std = std::sqrt(s.std);
+  return s;
+}
+
+std::string cell(const std::vector<double>& successes) {
+  if (successes.empty()) return "–";
+  Stats s = mean_std(successes);
+  return fmt::format("{:.1f} ({:.1f})", 100 * s.mean, 100 * s.std);
+}
+
+}  // namespace
+
+std::vector<SweepRun> sweep_runs(const SweepPlan& plan) {
+  std::vector<SweepRun> runs;
+  for (const auto& task : plan.tasks) {
+    for (const auto& method : plan.methods) {
+      for (int64_t seed : plan.seeds) {
+        runs.push_back({task, method, seed,
+                        plan.out / fmt::format("{}__{}__{}", task, method, seed)});
+      }
+    }
+  }
+  return runs;
+}
+
+void run_sweep(const SweepPlan& plan, std::FILE* log) {
+  check_plan(plan);
+  fs::create_directories(plan.out);
+  std::vector<SweepRun> todo;
+  for (auto& r : sweep_runs(plan)) {
+    if (!finished(r)) todo.push_back(r);
+  }
+  const size_t total = sweep_runs(plan).size(), done_before = total - todo.size();
+  fmt::print(log, "sweep {}: {} runs, {} finished before, {} to train, {} at a time\n",
+             plan.out.string(), total, done_before, todo.size(), plan.jobs);
+  std::fflush(log);
+  g_sweep_stop = 0;
+  auto old_int = std::signal(SIGINT, request_sweep_stop);
+  auto old_term = std::signal(SIGTERM, request_sweep_stop);
+  using Clock = std::chrono::steady_clock;
+  std::map<pid_t, std::pair<SweepRun, Clock::time_point>> running;
+  size_t next = 0, done = done_before;
+  while ((next < todo.size() && !g_sweep_stop) || !running.empty()) {
+    while (!g_sweep_stop && next < todo.size() && running.size() < size_t(plan.jobs)) {
+      const SweepRun& r = todo[next++];
+      fs::path child_log = r.dir.string() + ".log";
+      running[spawn(child_args(plan, r), child_log)] = {r, Clock::now()};
+      fmt::print(log, "  start  {} (log {})\n", label(r), child_log.string());
+      std::fflush(log);
+    }
+    int status = 0;
+    pid_t pid = ::waitpid(-1, &status, 0);
+    if (pid < 0) {
+      if (errno == EINTR) continue;  // a stop signal: the children got it too
+      break;
+    }
+    auto it = running.find(pid);
+    if (it == running.end()) continue;
+    auto [run, start] = it->second;
+    running.erase(it);
+    double minutes = std::chrono::duration<double>(Clock::now() - start).count() / 60;
+    auto summary = read_summary(run.dir);
+    bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && finished(run);
+    if (ok) ++done;
+    fmt::print(log, "  {} {} [{}/{}] {:.1f} min{}\n", ok ? "done  " : "FAILED", label(run), done,
+               total,
+               minutes,
+               ok ? fmt::format(", eval success {:.2f}", summary.value("eval_success", 0.0))
+                  : fmt::format(" ({}; see {}.log)", exit_text(status), run.dir.string()));
+    std::fflush(log);
+  }
+  std::signal(SIGINT, old_int);
+  std::signal(SIGTERM, old_term);
+  if (g_sweep_stop) fmt::print(log, "sweep stopped: rerun the same command to continue\n");
+}
+
+std::vector<SweepOutcome> collect_sweep(const SweepPlan& plan) {
+  std::vector<SweepOutcome> out;
+  for (auto& r : sweep_runs(plan)) {
+    SweepOutcome o{r};
+    auto s = read_summary(r.dir);
+    o.finished = finished(r);
+    if (o.finished) {
+      o.success = s.value("eval_success", 0.0);
+      o.success_any = s.value("eval_success_any", 0.0);
+      o.best_success = s.value("best_eval_success", 0.0);
+      o.wall_s = s.value("wall_s", 0.0);
+      o.steps = s.value("steps", int64_t{0});
+      o.first_solved_step = s.value("first_solved_step", int64_t{-1});
+    }
+    out.push_back(o);
+  }
+  return out;
+}
+
+std::string sweep_csv(const std::vector<SweepOutcome>& outcomes) {
+  std::string csv =
+      "task,method,seed,finished,steps,eval_success,eval_success_any,best_eval_success,"
+      "first_solved_step,wall_s\n";
+  for (const auto& o : outcomes) {
+    csv += fmt::format("{},{},{},{},{},{},{},{},{},{:.1f}\n", o.run.task, o.run.method, o.run.seed,
+                       int(o.finished), o.steps, o.success, o.success_any, o.best_success,
+                       o.first_solved_step, o.wall_s);
+  }
+  return csv;
+}
+
+std::string sweep_markdown(const SweepPlan& plan, const std::vector<SweepOutcome>& outcomes) {
+  // success[task][method] over seeds; average[method][seed] over tasks
+  std::map<std::string, std::map<std::string, std::vector<double>>> success;
+  std::map<std::string, std::map<int64_t, std::vector<double>>> per_seed;
+  double wall = 0;
+  size_t finished_runs = 0;
+  for (const auto& o : outcomes) {
+    if (!o.finished) continue;
+    success[o.run.task][o.run.method].push_back(o.success);
+    per_seed[o.run.method][o.run.seed].push_back(o.success);
+    wall += o.wall_s;
+    ++finished_runs;
+  }
+  std::string md = fmt::format(
+      "Final evaluation success (%) after {} env steps, {} goal, mean (std) over seeds {}.\n\n"
+      "| Task | {} |\n|---|",
+      plan.steps, plan.variant, fmt::join(plan.seeds, ", "), fmt::join(plan.methods, " | "));
+  for (size_t i = 0; i < plan.methods.size(); ++i) md += "---|";
+  md += "\n";
+  for (const auto& task : plan.tasks) {
+    md += "| " + task;
+    for (const auto& m : plan.methods) md += " | " + cell(success[task][m]);
+    md += " |\n";
+  }
+  md += "| Average";
+  for (const auto& m : plan.methods) {
+    // the average over tasks per seed, then mean (std) of those over seeds, as the paper
+    std::vector<double> averages;
+    for (const auto& [seed, values] : per_seed[m]) {
+      if (values.size() == plan.tasks.size()) averages.push_back(mean_std(values).mean);
+    }
+    md += " | " + cell(averages);
+  }
+  md += fmt::format(" |\n\n{} of {} runs finished; summed training wall-clock {:.1f} h.\n",
+                    finished_runs, outcomes.size(), wall / 3600);
+  return md;
+}
+
+}  // namespace lagea::experiments

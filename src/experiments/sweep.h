@@ -1,0 +1,55 @@
+// The learning benchmark: methods x tasks x seeds, each a `lagea train` child process (one
+// libtorch thread each, `jobs` at a time: on 2 cores two single-thread runs beat one two-thread
+// run, platform.md), then a results table in the paper's format (Markdown + CSV).
+// A sweep directory is resumable: finished runs are kept, interrupted ones resumed.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace lagea::experiments {
+
+struct SweepPlan {
+  std::vector<std::string> methods, tasks;
+  std::vector<int64_t> seeds;
+  std::string variant = "fixed";
+  int64_t steps = 0;
+  int jobs = 2;                   // runs at a time
+  std::filesystem::path out;      // sweep directory: one run directory per (task, method, seed)
+  std::vector<std::string> sets;  // --set overrides passed to every run
+  std::string program;            // the lagea binary the children run
+};
+
+struct SweepRun {
+  std::string task, method;
+  int64_t seed = 0;
+  std::filesystem::path dir;
+};
+
+// One run directory per (task, method, seed), named <task>__<method>__<seed>.
+std::vector<SweepRun> sweep_runs(const SweepPlan& plan);
+
+// The outcome of one finished run, read from its summary.json.
+struct SweepOutcome {
+  SweepRun run;
+  bool finished = false;  // summary.json exists and the run was not interrupted
+  double success = 0, success_any = 0, best_success = 0, wall_s = 0;
+  int64_t steps = 0, first_solved_step = -1;
+};
+
+// Trains every run that is not finished, `jobs` at a time, with a line per started and finished
+// run on `log`. SIGINT/SIGTERM stop the children (they checkpoint) and return early; rerunning
+// continues. Throws lagea::Error for an invalid plan.
+void run_sweep(const SweepPlan& plan, std::FILE* log = stdout);
+
+std::vector<SweepOutcome> collect_sweep(const SweepPlan& plan);
+
+// results.csv: one row per run. results.md: tasks x methods, success % as mean (std) over seeds
+// (population std, as the paper), an Average row, and the summed training wall-clock.
+std::string sweep_csv(const std::vector<SweepOutcome>& outcomes);
+std::string sweep_markdown(const SweepPlan& plan, const std::vector<SweepOutcome>& outcomes);
+
+}  // namespace lagea::experiments

@@ -1,0 +1,154 @@
+#include "experiments/sweep.h"
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <fstream>
+
+#include "core/error.h"
+#include "experiments/run_dir.h"
+
+namespace lagea::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+  fs::path dir = fs::temp_directory_path() / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+SweepPlan plan_in(const fs::path& out) {
+  SweepPlan p;
+  p.methods = {"sac", "lagea"};
+  p.tasks = {"reach", "door-open"};
+  p.seeds = {1, 2};
+  p.steps = 100;
+  p.out = out;
+  p.program = "/bin/false";
+  return p;
+}
+
+void write_summary(const fs::path& dir, double success, bool interrupted = false) {
+  fs::create_directories(dir);
+  std::ofstream(RunDir{dir}.summary())
+      << "{\"eval_success\": " << success << ", \"interrupted\": " << std::boolalpha << interrupted
+      << ", \"wall_s\": 1800, \"steps\": 100}";
+}
+
+TEST(Sweep, TableIsMeanAndPopulationStdOverSeeds) {
+  SweepPlan p = plan_in(fresh_dir("lagea_sweep_table"));
+  auto runs = sweep_runs(p);
+  ASSERT_EQ(runs.size(), 8u);
+  // reach: sac 1, 0; lagea 1, 1.  door-open: sac 0, 0; lagea 1 and one interrupted run
+  std::map<std::string, double> success = {
+      {"reach__sac__1", 1}, {"reach__sac__2", 0},     {"reach__lagea__1", 1},
+      {"reach__lagea__2", 1}, {"door-open__sac__1", 0}, {"door-open__sac__2", 0},
+      {"door-open__lagea__1", 1}};
+  for (const auto& r : runs) {
+    auto name = r.dir.filename().string();
+    if (success.count(name)) write_summary(r.dir, success[name]);
+  }
+  write_summary(p.out / "door-open__lagea__2", 1, /*interrupted=*/true);
+  auto outcomes = collect_sweep(p);
+  std::string md = sweep_markdown(p, outcomes);
+  EXPECT_NE(md.find("| Task | sac | lagea |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| reach | 50.0 (50.0) | 100.0 (0.0) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| door-open | 0.0 (0.0) | 100.0 (0.0) |"), std::string::npos) << md;
+  // Average: sac per seed (1+0)/2 = 0.5 and (0+0)/2 = 0 -> 25 (25); lagea has one complete seed
+  EXPECT_NE(md.find("| Average | 25.0 (25.0) | 100.0 (0.0) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("7 of 8 runs finished"), std::string::npos) << md;
+  std::string csv = sweep_csv(outcomes);
+  EXPECT_NE(csv.find("door-open,lagea,2,0,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("reach,sac,1,1,100,1,"), std::string::npos) << csv;
+}
+
+// A stand-in for `lagea train`: writes a finished summary.json into its --run-dir and records
+// its arguments, so the process handling is tested without training.
+fs::path fake_trainer(const fs::path& dir) {
+  fs::path script = dir / "fake_train.sh";
+  std::ofstream(script) << "#!/bin/sh\n"
+                           "echo \"$@\" >> " << (dir / "calls.txt").string() << "\n"
+                           "while [ $# -gt 0 ]; do\n"
+                           "  case $1 in --run-dir|--resume) d=$2;; esac; shift\n"
+                           "done\n"
+                           "mkdir -p $d && echo '{\"eval_success\": 1, \"interrupted\": false}'"
+                           " > $d/summary.json\n";
+  ::chmod(script.c_str(), 0755);
+  return script;
+}
+
+int lines(const fs::path& file) {
+  std::ifstream in(file);
+  int n = 0;
+  for (std::string line; std::getline(in, line);) ++n;
+  return n;
+}
+
+TEST(Sweep, TrainsEachRunOnceAndSkipsFinishedOnesWhenRerun) {
+  fs::path out = fresh_dir("lagea_sweep_run");
+  SweepPlan p = plan_in(out);
+  p.program = fake_trainer(out).string();
+  p.sets = {"train.warmup=7"};
+  run_sweep(p, stderr);
+  EXPECT_EQ(lines(out / "calls.txt"), 8);
+  std::string calls = read_file(out / "calls.txt");
+  EXPECT_NE(calls.find("train --task door-open --variant fixed --method lagea --seed 2 --run-dir"),
+            std::string::npos)
+      << calls;
+  EXPECT_NE(calls.find("--set train.warmup=7 --steps 100 --threads 1"), std::string::npos);
+  for (const auto& o : collect_sweep(p)) EXPECT_TRUE(o.finished) << o.run.dir;
+  run_sweep(p, stderr);  // everything finished: nothing runs again
+  EXPECT_EQ(lines(out / "calls.txt"), 8);
+}
+
+TEST(Sweep, ResumesARunThatHasACheckpoint) {
+  fs::path out = fresh_dir("lagea_sweep_resume");
+  SweepPlan p = plan_in(out);
+  p.methods = {"sac"}, p.tasks = {"reach"}, p.seeds = {1};
+  p.program = fake_trainer(out).string();
+  fs::path run = out / "reach__sac__1";
+  write_summary(run, 0, /*interrupted=*/true);
+  fs::create_directories(RunDir{run}.checkpoints());
+  std::ofstream(RunDir{run}.latest_checkpoint()) << "x";
+  run_sweep(p, stderr);
+  EXPECT_NE(read_file(out / "calls.txt").find("train --resume " + run.string() + " --steps 100"),
+            std::string::npos);
+}
+
+TEST(Sweep, AFailedRunIsNotCountedAsFinished) {
+  SweepPlan p = plan_in(fresh_dir("lagea_sweep_fail"));
+  p.tasks = {"reach"}, p.seeds = {1};  // p.program is /bin/false
+  run_sweep(p, stderr);
+  for (const auto& o : collect_sweep(p)) EXPECT_FALSE(o.finished);
+  EXPECT_NE(sweep_markdown(p, collect_sweep(p)).find("| reach | – | – |"), std::string::npos);
+}
+
+TEST(Sweep, RefusesABadPlan) {
+  SweepPlan p = plan_in(fresh_dir("lagea_sweep_bad"));
+  auto error_of = [](SweepPlan plan) -> std::string {
+    try {
+      run_sweep(plan, stderr);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  SweepPlan bad_method = p;
+  bad_method.methods = {"sac", "dqn"};
+  EXPECT_NE(error_of(bad_method).find("unknown method 'dqn'"), std::string::npos);
+  SweepPlan bad_task = p;
+  bad_task.tasks = {"fly"};
+  EXPECT_NE(error_of(bad_task).find("fly"), std::string::npos);
+  SweepPlan no_steps = p;
+  no_steps.steps = 0;
+  EXPECT_NE(error_of(no_steps).find("--steps 0"), std::string::npos);
+  SweepPlan no_seeds = p;
+  no_seeds.seeds.clear();
+  EXPECT_NE(error_of(no_seeds).find("at least one"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace lagea::experiments
