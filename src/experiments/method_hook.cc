@@ -32,10 +32,10 @@ constexpr uint64_t kMethodStream = 11, kFeedbackStream = 12;
 // Columns of metrics.csv: the method's "shaping/<name>" statistics (the union over methods;
 // "alpha", the feedback share, becomes alpha_fb), then the feedback worker's counts.
 const std::vector<std::string> kShapingStats = {
-    "reward_mean",  "r_goal",       "r_fb",      "alpha",
-    "r_tilde",      "rho",          "progress",  "success_ema",
-    "vlm_score",    "loss_bce",     "loss_nce",  "loss_sym",
-    "loss_ranking", "positives",    "discrimination_gap", "relay_active"};
+    "reward_mean", "r_goal",   "r_fb",         "alpha",     "r_tilde",
+    "rho",         "progress", "success_ema",  "vlm_score", "loss_bce",
+    "loss_nce",    "loss_sym", "loss_ranking", "positives", "discrimination_gap",
+    "relay_active"};
 const std::vector<std::string> kFeedbackStats = {"fb_submitted", "fb_delivered", "fb_failed",
                                                  "fb_dropped", "fb_episodes_written"};
 
@@ -179,6 +179,7 @@ class MethodHook final : public ShapingHook {
     put_vector(out, "hook.episode_infos", episode_infos_);
     put_vector(out, "hook.last_stats", last_stats_);
     out.put_value("hook.episodes_written", episodes_written_);
+    if (async_) out.put_value("hook.feedback_counts", feedback_counts());
     int64_t log_bytes = fs::exists(log_path_) ? static_cast<int64_t>(fs::file_size(log_path_)) : 0;
     out.put_value("hook.log_bytes", log_bytes);
   }
@@ -197,6 +198,9 @@ class MethodHook final : public ShapingHook {
     episode_infos_ = get_vector<env::StepInfo>(in, "hook.episode_infos");
     last_stats_ = get_vector<double>(in, "hook.last_stats");
     episodes_written_ = in.get_value<int64_t>("hook.episodes_written");
+    if (in.has("hook.feedback_counts")) {
+      counts_before_ = in.get_value<feedback::FeedbackStats>("hook.feedback_counts");
+    }
     // reflections logged after the checkpoint belong to a future this run no longer has
     auto log_bytes = in.get_value<int64_t>("hook.log_bytes");
     if (fs::exists(log_path_) && static_cast<int64_t>(fs::file_size(log_path_)) > log_bytes) {
@@ -296,10 +300,17 @@ class MethodHook final : public ShapingHook {
       std::fill(fb.begin(), fb.end(), NAN);
       return;
     }
-    feedback::FeedbackStats s = async_->stats();
+    feedback::FeedbackStats s = feedback_counts();
     std::array<double, 5> counts = {double(s.submitted), double(s.delivered), double(s.failed),
                                     double(s.dropped), double(episodes_written_)};
     std::copy(counts.begin(), counts.end(), fb.begin());
+  }
+
+  // The feedback counts of the whole run: this session's plus those of the sessions before.
+  feedback::FeedbackStats feedback_counts() const {
+    feedback::FeedbackStats now = async_->stats();
+    return {counts_before_.submitted + now.submitted, counts_before_.delivered + now.delivered,
+            counts_before_.failed + now.failed, counts_before_.dropped + now.dropped};
   }
 
   MethodHookConfig config_;
@@ -319,6 +330,7 @@ class MethodHook final : public ShapingHook {
   std::map<int64_t, Pending> pending_;        // episode id -> rows waiting for feedback
   std::unique_ptr<feedback::FeedbackLog> log_;
   int64_t episodes_written_ = 0;                    // episodes whose rows got a feedback embedding
+  feedback::FeedbackStats counts_before_;           // earlier sessions' counts (resumed runs)
   std::vector<double> last_stats_;                  // (kShapingStats) last reported values
   std::unique_ptr<feedback::AsyncFeedback> async_;  // last member: its workers stop first
 };

@@ -1,11 +1,10 @@
 #include "experiments/sweep.h"
 
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <spawn.h>
 #include <sys/wait.h>
-
-#include <fcntl.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -31,6 +30,28 @@ namespace {
 
 volatile std::sig_atomic_t g_sweep_stop = 0;
 void request_sweep_stop(int) { g_sweep_stop = 1; }
+
+// SIGINT/SIGTERM handlers for the sweep's lifetime, installed without SA_RESTART so that a
+// signal interrupts waitpid() and the sweep can pass the stop on to its children.
+class StopHandlers {
+ public:
+  StopHandlers() {
+    struct sigaction stop = {};
+    stop.sa_handler = request_sweep_stop;
+    ::sigemptyset(&stop.sa_mask);
+    ::sigaction(SIGINT, &stop, &old_int_);
+    ::sigaction(SIGTERM, &stop, &old_term_);
+  }
+  StopHandlers(const StopHandlers&) = delete;
+  StopHandlers& operator=(const StopHandlers&) = delete;
+  ~StopHandlers() {
+    ::sigaction(SIGINT, &old_int_, nullptr);
+    ::sigaction(SIGTERM, &old_term_, nullptr);
+  }
+
+ private:
+  struct sigaction old_int_ = {}, old_term_ = {};
+};
 
 void check_plan(const SweepPlan& p) {
   if (p.methods.empty() || p.tasks.empty() || p.seeds.empty()) {
@@ -103,7 +124,9 @@ std::string exit_text(int status) {
   return fmt::format("exit status {}", WEXITSTATUS(status));
 }
 
-std::string label(const SweepRun& r) { return fmt::format("{} {} seed {}", r.task, r.method, r.seed); }
+std::string label(const SweepRun& r) {
+  return fmt::format("{} {} seed {}", r.task, r.method, r.seed);
+}
 
 struct Stats {
   double mean = 0, std = 0;
@@ -130,8 +153,8 @@ std::vector<SweepRun> sweep_runs(const SweepPlan& plan) {
   for (const auto& task : plan.tasks) {
     for (const auto& method : plan.methods) {
       for (int64_t seed : plan.seeds) {
-        runs.push_back({task, method, seed,
-                        plan.out / fmt::format("{}__{}__{}", task, method, seed)});
+        runs.push_back(
+            {task, method, seed, plan.out / fmt::format("{}__{}__{}", task, method, seed)});
       }
     }
   }
@@ -150,8 +173,8 @@ void run_sweep(const SweepPlan& plan, std::FILE* log) {
              plan.out.string(), total, done_before, todo.size(), plan.jobs);
   std::fflush(log);
   g_sweep_stop = 0;
-  auto old_int = std::signal(SIGINT, request_sweep_stop);
-  auto old_term = std::signal(SIGTERM, request_sweep_stop);
+  StopHandlers handlers;
+  bool forwarded = false;
   using Clock = std::chrono::steady_clock;
   std::map<pid_t, std::pair<SweepRun, Clock::time_point>> running;
   size_t next = 0, done = done_before;
@@ -166,8 +189,14 @@ void run_sweep(const SweepPlan& plan, std::FILE* log) {
     int status = 0;
     pid_t pid = ::waitpid(-1, &status, 0);
     if (pid < 0) {
-      if (errno == EINTR) continue;  // a stop signal: the children got it too
-      break;
+      if (errno != EINTR) break;
+      // a stop signal: ask every child to checkpoint and stop (a terminal's ^C reaches them
+      // anyway; a kill of the sweep alone does not)
+      if (g_sweep_stop && !forwarded) {
+        for (const auto& [child, run] : running) ::kill(child, SIGINT);
+        forwarded = true;
+      }
+      continue;
     }
     auto it = running.find(pid);
     if (it == running.end()) continue;
@@ -178,14 +207,11 @@ void run_sweep(const SweepPlan& plan, std::FILE* log) {
     bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && finished(run);
     if (ok) ++done;
     fmt::print(log, "  {} {} [{}/{}] {:.1f} min{}\n", ok ? "done  " : "FAILED", label(run), done,
-               total,
-               minutes,
+               total, minutes,
                ok ? fmt::format(", eval success {:.2f}", summary.value("eval_success", 0.0))
                   : fmt::format(" ({}; see {}.log)", exit_text(status), run.dir.string()));
     std::fflush(log);
   }
-  std::signal(SIGINT, old_int);
-  std::signal(SIGTERM, old_term);
   if (g_sweep_stop) fmt::print(log, "sweep stopped: rerun the same command to continue\n");
 }
 

@@ -6,6 +6,7 @@
 
 #include "shaping/method_base.h"
 #include "shaping/ranking.h"
+#include "shaping/state_archive.h"
 
 namespace lagea::shaping {
 namespace {
@@ -42,10 +43,16 @@ class Furl : public MethodBase {
     return out;
   }
 
-  void save(const std::string& path) const override { heads_.save(path); }
-  void load(const std::string& path) override { heads_.load(path); }
-
  private:
+  void save_state(torch::serialize::OutputArchive& archive) const override {
+    write_nested(archive, "heads", [this](auto& sub) { heads_.save(sub); });
+    write_nested(archive, "ranker", [this](auto& sub) { ranker_.save(sub); });
+  }
+  void load_state(torch::serialize::InputArchive& archive) override {
+    read_nested(archive, "heads", [this](auto& sub) { heads_.load(sub); });
+    read_nested(archive, "ranker", [this](auto& sub) { ranker_.load(sub); });
+  }
+
   ProjectionHeads heads_;
   Ranker ranker_;
 };

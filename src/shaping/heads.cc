@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "shaping/state_archive.h"
 
 namespace lagea::shaping {
 namespace {
@@ -69,37 +70,20 @@ void ProjectionHeads::step(const at::Tensor& loss) {
   impl_->adam->step();
 }
 
-void ProjectionHeads::save(const std::string& path) const {
-  torch::serialize::OutputArchive archive;
+void ProjectionHeads::save(torch::serialize::OutputArchive& archive) const {
   for (auto [name, m] : {std::pair{"image", &impl_->image}, std::pair{"text", &impl_->text},
                          std::pair{"feedback", &impl_->feedback}}) {
-    torch::serialize::OutputArchive sub;
-    (*m)->save(sub);
-    archive.write(name, sub);
+    write_nested(archive, name, [m](auto& sub) { (*m)->save(sub); });
   }
-  torch::serialize::OutputArchive adam;
-  impl_->adam->save(adam);
-  archive.write("adam", adam);
-  archive.save_to(path);
+  write_nested(archive, "adam", [this](auto& sub) { impl_->adam->save(sub); });
 }
 
-void ProjectionHeads::load(const std::string& path) {
-  // a missing file, a foreign archive and a width mismatch all surface as c10::Error
-  try {
-    torch::serialize::InputArchive archive;
-    archive.load_from(path);
-    for (auto [name, m] : {std::pair{"image", &impl_->image}, std::pair{"text", &impl_->text},
-                           std::pair{"feedback", &impl_->feedback}}) {
-      torch::serialize::InputArchive sub;
-      archive.read(name, sub);
-      (*m)->load(sub);
-    }
-    torch::serialize::InputArchive adam;
-    archive.read("adam", adam);
-    impl_->adam->load(adam);
-  } catch (const c10::Error& e) {
-    fail("cannot read projection heads from '{}': {}", path, e.what_without_backtrace());
+void ProjectionHeads::load(torch::serialize::InputArchive& archive) {
+  for (auto [name, m] : {std::pair{"image", &impl_->image}, std::pair{"text", &impl_->text},
+                         std::pair{"feedback", &impl_->feedback}}) {
+    read_nested(archive, name, [m](auto& sub) { (*m)->load(sub); });
   }
+  read_nested(archive, "adam", [this](auto& sub) { impl_->adam->load(sub); });
 }
 
 }  // namespace lagea::shaping

@@ -9,6 +9,11 @@
 
 #include "shaping/config.h"
 
+namespace torch::serialize {
+class OutputArchive;
+class InputArchive;
+}  // namespace torch::serialize
+
 namespace lagea::shaping {
 
 // Input widths of the frozen encoders.
@@ -34,9 +39,9 @@ class ProjectionHeads {
   // One Adam step on `loss` (zeroes gradients first).
   void step(const at::Tensor& loss);
 
-  // Parameters and optimiser state, for checkpoints.
-  void save(const std::string& path) const;
-  void load(const std::string& path);
+  // Parameters and optimiser state, for checkpoints. load throws c10::Error on a mismatch.
+  void save(torch::serialize::OutputArchive& archive) const;
+  void load(torch::serialize::InputArchive& archive);
 
  private:
   struct Impl;

@@ -9,6 +9,7 @@
 #include "shaping/method_base.h"
 #include "shaping/ranking.h"
 #include "shaping/reward.h"
+#include "shaping/state_archive.h"
 
 namespace lagea::shaping {
 namespace {
@@ -31,8 +32,6 @@ class Lagea : public MethodBase {
 
   float task_reward(bool success) const override { return success ? 1.0f : -1.0f; }
   bool needs_feedback() const override { return true; }
-  void save(const std::string& path) const override { heads_.save(path); }
-  void load(const std::string& path) override { heads_.load(path); }
 
   KeyFrames on_episode_end(const Episode& episode) override {
     check_episode(episode);
@@ -58,6 +57,17 @@ class Lagea : public MethodBase {
   }
 
  private:
+  void save_state(torch::serialize::OutputArchive& archive) const override {
+    write_nested(archive, "heads", [this](auto& sub) { heads_.save(sub); });
+    if (ranker_) write_nested(archive, "ranker", [this](auto& sub) { ranker_->save(sub); });
+    write_text(archive, "key_rng", key_rng_.save());
+  }
+  void load_state(torch::serialize::InputArchive& archive) override {
+    read_nested(archive, "heads", [this](auto& sub) { heads_.load(sub); });
+    if (ranker_) read_nested(archive, "ranker", [this](auto& sub) { ranker_->load(sub); });
+    key_rng_.restore(read_text(archive, "key_rng"));
+  }
+
   // s_t = cos(x_t, g) on raw embeddings, or in E_i space (key_frames.space = projected).
   std::vector<float> goal_similarity(const at::Tensor& frames) const {
     torch::NoGradGuard no_grad;
@@ -80,9 +90,14 @@ class Lagea : public MethodBase {
       torch::NoGradGuard before_is_never_trained;
       z_before = heads_.image(b.frame_emb_before);
     }
-    return {z_before,         heads_.image(b.frame_emb_after), heads_.feedback(b.feedback_emb),
-            heads_.text(instruction_), heads_.image(goal_),       b.key_weight,
-            has_fb,           b.r_task};
+    return {z_before,
+            heads_.image(b.frame_emb_after),
+            heads_.feedback(b.feedback_emb),
+            heads_.text(instruction_),
+            heads_.image(goal_),
+            b.key_weight,
+            has_fb,
+            b.r_task};
   }
 
   void train_heads(const Batch& b, const ShapedInputs& in, int64_t step, Stats& stats) {

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "shaping/method_base.h"
+#include "shaping/state_archive.h"
 
 namespace lagea::shaping {
 namespace {
@@ -67,6 +68,36 @@ void MethodBase::check_batch(const Batch& b, bool with_feedback) const {
   check_shape(b.feedback_emb, "feedback_emb", {n, dims_.feedback});
   check_shape(b.key_weight, "key_weight", {n});
   if (b.has_feedback.defined()) check_shape(b.has_feedback, "has_feedback", {n});
+}
+
+void MethodBase::save(const std::string& path) const {
+  torch::serialize::OutputArchive archive;
+  write_text(archive, "method", name_);
+  write_number(archive, "success_ema", success_ema_);
+  write_number(archive, "seen_success", seen_success_);
+  write_number(archive, "updates", static_cast<double>(updates_));
+  if (relay_) write_nested(archive, "relay", [this](auto& sub) { relay_->save(sub); });
+  save_state(archive);
+  archive.save_to(path);
+}
+
+void MethodBase::load(const std::string& path) {
+  // a missing file, a foreign archive and a width mismatch all surface as c10::Error
+  try {
+    torch::serialize::InputArchive archive;
+    archive.load_from(path);
+    if (std::string saved = read_text(archive, "method"); saved != name_) {
+      fail("'{}' holds the state of method '{}', not '{}'", path, saved, name_);
+    }
+    success_ema_ = read_number(archive, "success_ema");
+    seen_success_ = read_number(archive, "seen_success") != 0;
+    updates_ = static_cast<int64_t>(read_number(archive, "updates"));
+    if (relay_) read_nested(archive, "relay", [this](auto& sub) { relay_->load(sub); });
+    load_state(archive);
+  } catch (const c10::Error& e) {
+    fail("cannot read the state of method '{}' from '{}': {}", name_, path,
+         e.what_without_backtrace());
+  }
 }
 
 UpdateResult MethodBase::fuzzy_reward(const Batch& batch, const at::Tensor& score) const {

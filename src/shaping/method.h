@@ -62,9 +62,11 @@ class Method {
   virtual bool needs_feedback() const { return false; }
   // Whether the loop must render and embed frames at all (false for plain SAC).
   virtual bool needs_frames() const { return true; }
-  // Trained state (projection heads) for checkpoints; no-ops for methods without any.
-  virtual void save(const std::string& /*path*/) const {}
-  virtual void load(const std::string& /*path*/) {}
+  // Everything a resumed run needs to continue exactly (heads and their Adam, success EMA,
+  // ranking stores, generators, relay schedule), as one file. load throws lagea::Error for a
+  // missing, foreign or mismatched file.
+  virtual void save(const std::string& path) const = 0;
+  virtual void load(const std::string& path) = 0;
 };
 
 // The method names make_method accepts, in the paper's table order.

@@ -24,6 +24,9 @@ class MethodBase : public Method {
   // Updates the success EMA and relay; uniform weights.
   KeyFrames on_episode_end(const Episode& episode) override;
   RelaySchedule* relay() override { return relay_ ? &*relay_ : nullptr; }
+  // The shared state below plus save_state(); final, so every method's file has one layout.
+  void save(const std::string& path) const final;
+  void load(const std::string& path) final;
 
  protected:
   // Throws lagea::Error naming the field whose shape does not match B or the encoder widths.
@@ -34,6 +37,9 @@ class MethodBase : public Method {
   bool train_heads_now();
   // r = r_task + vlm_scale * score, with its statistics.
   UpdateResult fuzzy_reward(const Batch& batch, const at::Tensor& score) const;
+  // A method's own state (heads, stores, generators) inside its checkpoint file.
+  virtual void save_state(torch::serialize::OutputArchive& /*archive*/) const {}
+  virtual void load_state(torch::serialize::InputArchive& /*archive*/) {}
 
   std::string name_;
   ShapingConfig config_;

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "shaping/losses.h"
+#include "shaping/state_archive.h"
 
 namespace lagea::shaping {
 
@@ -33,6 +34,19 @@ at::Tensor EmbeddingStore::sample(int64_t n, Rng& rng) const {
   std::vector<int64_t> index(n);
   for (auto& i : index) i = rng.integer(0, size_ - 1);
   return data_.index_select(0, torch::tensor(index, torch::kLong));
+}
+
+void EmbeddingStore::save(torch::serialize::OutputArchive& archive) const {
+  archive.write("rows", data_.defined() ? data_.slice(0, 0, size_) : torch::empty({0, 0}));
+  write_number(archive, "next", static_cast<double>(next_));
+}
+
+void EmbeddingStore::load(torch::serialize::InputArchive& archive) {
+  at::Tensor rows;
+  archive.read("rows", rows);
+  size_ = rows.size(0);
+  data_ = size_ > 0 ? rows.clone() : at::Tensor();
+  next_ = static_cast<int64_t>(read_number(archive, "next"));
 }
 
 Ranker::Ranker(const RankingConfig& config, bool use_goal, uint64_t seed)
@@ -76,6 +90,18 @@ at::Tensor Ranker::loss(const ProjectionHeads& heads, const at::Tensor& z_y,
         loss + margin_loss(s_pos, score(negatives_.sample(config_.sample, rng_)), config_.margin);
   }
   return loss;
+}
+
+void Ranker::save(torch::serialize::OutputArchive& archive) const {
+  write_text(archive, "rng", rng_.save());
+  write_nested(archive, "positives", [this](auto& sub) { positives_.save(sub); });
+  write_nested(archive, "negatives", [this](auto& sub) { negatives_.save(sub); });
+}
+
+void Ranker::load(torch::serialize::InputArchive& archive) {
+  rng_.restore(read_text(archive, "rng"));
+  read_nested(archive, "positives", [this](auto& sub) { positives_.load(sub); });
+  read_nested(archive, "negatives", [this](auto& sub) { negatives_.load(sub); });
 }
 
 }  // namespace lagea::shaping

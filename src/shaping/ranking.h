@@ -11,6 +11,11 @@
 #include "shaping/config.h"
 #include "shaping/heads.h"
 
+namespace torch::serialize {
+class OutputArchive;
+class InputArchive;
+}  // namespace torch::serialize
+
 namespace lagea::shaping {
 
 // Ring buffer of embedding rows, (capacity x width), grown as rows arrive.
@@ -21,6 +26,9 @@ class EmbeddingStore {
   int64_t size() const { return size_; }
   // n rows drawn uniformly with replacement; store must be non-empty.
   at::Tensor sample(int64_t n, Rng& rng) const;
+
+  void save(torch::serialize::OutputArchive& archive) const;
+  void load(torch::serialize::InputArchive& archive);
 
  private:
   void reserve(int64_t rows, const at::Tensor& like);
@@ -47,6 +55,10 @@ class Ranker {
   // after the action (with gradient), `frames_after` (B x Di) and `goal` (Di) raw, `z_y` (d).
   at::Tensor loss(const ProjectionHeads& heads, const at::Tensor& z_y, const at::Tensor& z_after,
                   const at::Tensor& frames_after, const at::Tensor& goal);
+
+  // Both stores and the sampling generator, for checkpoints.
+  void save(torch::serialize::OutputArchive& archive) const;
+  void load(torch::serialize::InputArchive& archive);
 
  private:
   RankingConfig config_;

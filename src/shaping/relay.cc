@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "core/error.h"
+#include "shaping/state_archive.h"
 
 namespace lagea::shaping {
 namespace {
@@ -47,5 +48,21 @@ Agent RelaySchedule::agent_at(int step) const {
 }
 
 void RelaySchedule::end_episode(int success_frames) { positives_ += success_frames; }
+
+void RelaySchedule::save(torch::serialize::OutputArchive& archive) const {
+  write_text(archive, "rng", rng_.save());
+  write_number(archive, "freq", freq_);
+  write_number(archive, "episodes", episodes_);
+  write_number(archive, "main_first", main_first_);
+  write_number(archive, "positives", positives_);
+}
+
+void RelaySchedule::load(torch::serialize::InputArchive& archive) {
+  rng_.restore(read_text(archive, "rng"));
+  freq_ = static_cast<int>(read_number(archive, "freq"));
+  episodes_ = static_cast<int>(read_number(archive, "episodes"));
+  main_first_ = read_number(archive, "main_first") != 0;
+  positives_ = static_cast<int>(read_number(archive, "positives"));
+}
 
 }  // namespace lagea::shaping

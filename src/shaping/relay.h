@@ -8,6 +8,11 @@
 #include "core/rng.h"
 #include "shaping/config.h"
 
+namespace torch::serialize {
+class OutputArchive;
+class InputArchive;
+}  // namespace torch::serialize
+
 namespace lagea::shaping {
 
 enum class Agent { kMain, kPlain };
@@ -28,6 +33,10 @@ class RelaySchedule {
   int positives() const { return positives_; }
   // Std of the Gaussian noise added to the plain agent's actions.
   double noise_std() const { return config_.noise_std; }
+
+  // Schedule position and generator, for checkpoints.
+  void save(torch::serialize::OutputArchive& archive) const;
+  void load(torch::serialize::InputArchive& archive);
 
  private:
   RelayConfig config_;

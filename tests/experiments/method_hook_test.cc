@@ -15,6 +15,8 @@
 
 #include "encoders/image_encoder.h"
 #include "experiments/trainer.h"
+#include "learn/sac.h"
+#include "run_columns.h"
 #include "shaping/key_frames.h"
 
 namespace lagea::experiments {
@@ -66,8 +68,8 @@ class TestDirs : public ::testing::Environment {
 };
 const auto* const kTestDirs = ::testing::AddGlobalTestEnvironment(new TestDirs);
 
-fs::path test_dir() {
-  std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+fs::path test_dir(const std::string& suffix = "") {
+  std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name() + suffix;
   for (char& ch : name) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
   fs::path dir = fs::temp_directory_path() / ("lagea_method_hook_" + name);
   fs::remove_all(dir);
@@ -337,14 +339,61 @@ TEST_P(EveryMethod, TrainsThreeEpisodesWithFiniteLosses) {
   for (double l : run.column("loss_bce")) EXPECT_TRUE(std::isfinite(l));  // heads train
 }
 
+// Straight to 1300 steps vs stopped at 750 (mid-episode, after heads, stores and relay have
+// state) and resumed: the same metrics, reflections and agent, for the shaping methods too.
+class ResumeExactly : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ResumeExactly, SplitRunMatchesTheStraightOne) {
+  auto train_to = [&](const fs::path& dir, int64_t steps, bool resume) {
+    TrainOptions o;
+    o.config = tiny_config(GetParam());
+    o.config.train.steps = steps;
+    o.run_dir = dir;
+    o.resume = resume;
+    o.out = nullptr;
+    o.make_hook = [dir](const RunConfig& config) { return make_hook(config, dir); };
+    return train(std::move(o));
+  };
+  fs::path straight = test_dir("straight"), split = test_dir("split");
+  train_to(straight, 1300, false);
+  train_to(split, 750, false);
+  EXPECT_EQ(train_to(split, 1300, true).resumed_from, 750);
+  EXPECT_EQ(deterministic_columns(RunDir{straight}.metrics()),
+            deterministic_columns(RunDir{split}.metrics()));
+  auto agent = [](const fs::path& dir) {
+    RunConfig c = tiny_config("sac");
+    learn::Sac sac(c.sac, env::Environment::kObsDim, env::Environment::kActionDim, 0);
+    sac.restore(learn::ArchiveReader(RunDir{dir}.latest_checkpoint().string()), "agent.");
+    return sac.parameters();
+  };
+  EXPECT_EQ(agent(straight), agent(split));
+  if (GetParam() == "lagea") {
+    auto texts = [](const fs::path& dir) {
+      std::vector<std::string> out;
+      for (auto j : read_jsonl(dir / "feedback.jsonl")) {
+        j["provenance"].erase("latency_s");  // wall-clock
+        out.push_back(j.dump());
+      }
+      return out;
+    };
+    EXPECT_EQ(texts(straight), texts(split));
+  }
+}
+
+// gtest names allow no '-': furl-no-goal -> furl_no_goal
+std::string method_test_name(const ::testing::TestParamInfo<std::string>& info) {
+  std::string n = info.param;
+  std::replace(n.begin(), n.end(), '-', '_');
+  return n;
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, ResumeExactly, ::testing::Values("relay", "furl", "lagea"),
+                         method_test_name);
+
 INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod,
                          ::testing::Values("liv", "liv-proj", "relay", "furl", "furl-no-goal",
                                            "lagea"),
-                         [](const auto& info) {
-                           std::string n = info.param;
-                           std::replace(n.begin(), n.end(), '-', '_');
-                           return n;
-                         });
+                         method_test_name);
 
 TEST(Ablations, FixedRhoHoldsRhoAtItsValue) {
   LoopRun run = run_loop({"fixed_rho", "lagea", {"shaping.rho.adaptive=false"}}, 2 * kHorizon);
@@ -375,7 +424,6 @@ TEST(Ablations, FreeFormFeedbackLogsFreeText) {
     EXPECT_FALSE(line.value("free_text", "").empty()) << line.dump();
   }
 }
-
 
 TEST(Ablations, AbsoluteSimilaritiesChangeTheGoalTerm) {
   LoopRun delta = run_loop({"delta", "lagea", {}}, kHorizon);

@@ -1,9 +1,13 @@
 #include "experiments/sweep.h"
 
 #include <gtest/gtest.h>
+#include <pthread.h>
 #include <sys/stat.h>
 
+#include <chrono>
+#include <csignal>
 #include <fstream>
+#include <thread>
 
 #include "core/error.h"
 #include "experiments/run_dir.h"
@@ -43,10 +47,10 @@ TEST(Sweep, TableIsMeanAndPopulationStdOverSeeds) {
   auto runs = sweep_runs(p);
   ASSERT_EQ(runs.size(), 8u);
   // reach: sac 1, 0; lagea 1, 1.  door-open: sac 0, 0; lagea 1 and one interrupted run
-  std::map<std::string, double> success = {
-      {"reach__sac__1", 1}, {"reach__sac__2", 0},     {"reach__lagea__1", 1},
-      {"reach__lagea__2", 1}, {"door-open__sac__1", 0}, {"door-open__sac__2", 0},
-      {"door-open__lagea__1", 1}};
+  std::map<std::string, double> success = {{"reach__sac__1", 1},      {"reach__sac__2", 0},
+                                           {"reach__lagea__1", 1},    {"reach__lagea__2", 1},
+                                           {"door-open__sac__1", 0},  {"door-open__sac__2", 0},
+                                           {"door-open__lagea__1", 1}};
   for (const auto& r : runs) {
     auto name = r.dir.filename().string();
     if (success.count(name)) write_summary(r.dir, success[name]);
@@ -70,7 +74,9 @@ TEST(Sweep, TableIsMeanAndPopulationStdOverSeeds) {
 fs::path fake_trainer(const fs::path& dir) {
   fs::path script = dir / "fake_train.sh";
   std::ofstream(script) << "#!/bin/sh\n"
-                           "echo \"$@\" >> " << (dir / "calls.txt").string() << "\n"
+                           "echo \"$@\" >> "
+                        << (dir / "calls.txt").string()
+                        << "\n"
                            "while [ $# -gt 0 ]; do\n"
                            "  case $1 in --run-dir|--resume) d=$2;; esac; shift\n"
                            "done\n"
@@ -116,6 +122,27 @@ TEST(Sweep, ResumesARunThatHasACheckpoint) {
   run_sweep(p, stderr);
   EXPECT_NE(read_file(out / "calls.txt").find("train --resume " + run.string() + " --steps 100"),
             std::string::npos);
+}
+
+TEST(Sweep, AStopSignalReachesTheChildrenAndEndsTheSweep) {
+  fs::path out = fresh_dir("lagea_sweep_stop");
+  SweepPlan p = plan_in(out);  // 8 runs, 2 at a time
+  fs::path script = out / "slow_train.sh";
+  std::ofstream(script) << "#!/bin/sh\n"
+                           "trap 'echo stopped >> "
+                        << (out / "stops.txt").string()
+                        << "; exit 0' INT\n"
+                           "sleep 30 & wait\n";
+  ::chmod(script.c_str(), 0755);
+  p.program = script.string();
+  auto start = std::chrono::steady_clock::now();
+  std::thread sweep([&] { run_sweep(p, stderr); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ::pthread_kill(sweep.native_handle(), SIGINT);
+  sweep.join();
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
+  EXPECT_EQ(lines(out / "stops.txt"), 2);  // both running children were told; no new ones
+  for (const auto& o : collect_sweep(p)) EXPECT_FALSE(o.finished);
 }
 
 TEST(Sweep, AFailedRunIsNotCountedAsFinished) {

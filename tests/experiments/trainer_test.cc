@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "experiments/launch.h"
 #include "point_mass.h"
+#include "run_columns.h"
 
 namespace lagea::experiments {
 namespace {
@@ -66,22 +67,6 @@ class TrainerTest : public ::testing::Test {
 
   fs::path root_;
 };
-
-// Every column except the wall-clock ones, row by row; NaN (no update yet) made comparable.
-std::vector<std::vector<double>> deterministic_columns(const fs::path& csv) {
-  CsvTable t = read_csv(csv);
-  std::vector<std::vector<double>> out;
-  for (const auto& row : t.rows) {
-    std::vector<double> kept;
-    for (size_t i = 0; i < row.size(); ++i) {
-      if (t.header[i] != "sps" && t.header[i] != "wall_s") {
-        kept.push_back(std::isnan(row[i]) ? -1e300 : row[i]);
-      }
-    }
-    out.push_back(kept);
-  }
-  return out;
-}
 
 std::vector<float> agent_parameters(const fs::path& dir) {
   RunConfig c = tiny_config(1);

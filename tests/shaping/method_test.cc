@@ -244,6 +244,60 @@ TEST(Lagea, SaveAndLoadRestoreTheHeads) {
   std::filesystem::remove(second);
 }
 
+// What a method returns for one round of episodes and updates, flattened for comparison.
+struct Round {
+  std::vector<Episode> episodes;
+  std::vector<Batch> batches;
+};
+
+std::vector<float> play(Method& m, const Round& round) {
+  std::vector<float> out;
+  for (const auto& e : round.episodes) {
+    if (m.relay()) {
+      m.relay()->begin_episode();
+      for (int t = 0; t < 200; t += 10) out.push_back(m.relay()->agent_at(t) == Agent::kMain);
+    }
+    auto w = m.on_episode_end(e).weights;
+    out.insert(out.end(), w.begin(), w.end());
+  }
+  for (size_t i = 0; i < round.batches.size(); ++i) {
+    at::Tensor r = m.update(round.batches[i], 30000 + int64_t(i)).reward.contiguous();
+    out.insert(out.end(), r.data_ptr<float>(), r.data_ptr<float>() + r.numel());
+  }
+  return out;
+}
+
+Round make_round(World& w, const Method& m) {
+  Round r;
+  for (bool succeed : {false, true, false}) r.episodes.push_back(w.episode(40, succeed));
+  for (int i = 0; i < 4; ++i) r.batches.push_back(w.batch(32, 0.3f, m));
+  return r;
+}
+
+// Stop after one round, load the state into a fresh method, play the next round: the same
+// numbers as the method that never stopped. A fresh method without the state differs, so the
+// state (success EMA, stores, generators, relay position, heads) is what makes it exact.
+TEST(MethodState, LoadedMethodContinuesExactly) {
+  for (const char* name : {"lagea", "furl", "relay"}) {
+    World w;
+    ShapingConfig c;
+    c.key_frames.mode = "random";  // draws from the key-frame generator
+    c.ranking.sample = 16;
+    auto straight = make(name, w, c);
+    play(*straight, make_round(w, *straight));
+    auto path = (std::filesystem::temp_directory_path() / "lagea_method_state.pt").string();
+    straight->save(path);
+    auto resumed = make(name, w, c), fresh = make(name, w, c);
+    resumed->load(path);
+    Round next = make_round(w, *straight);
+    std::vector<float> expected = play(*straight, next);
+    EXPECT_EQ(play(*resumed, next), expected) << name;
+    EXPECT_NE(play(*fresh, next), expected) << name;
+    EXPECT_THROW(make("sac", w)->load(path), lagea::Error) << name;  // another method's state
+    std::filesystem::remove(path);
+  }
+}
+
 TEST(Furl, GoalRankingTrainsBeforeTheFirstSuccessOnlyWithTheGoalImage) {
   World w;
   auto with_goal = make("furl", w), no_goal = make("furl-no-goal", w);
