@@ -23,8 +23,10 @@ constexpr double kMocapQuat[4] = {kHalfSqrt2, 0, kHalfSqrt2, 0};
 std::string scene_path(const EnvConfig& config, const tasks::TaskInfo& info) {
   if (config.assets.empty()) return (fs::path(LAGEA_SCENE_DIR) / info.scene).string();
   if (!fs::is_directory(config.assets)) {
-    fail("--assets directory '{}' does not exist (expected the Meta-World asset folder with "
-         "sawyer_xyz/ inside)", config.assets);
+    fail(
+        "--assets directory '{}' does not exist (expected the Meta-World asset folder with "
+        "sawyer_xyz/ inside)",
+        config.assets);
   }
   return (fs::path(config.assets) / "sawyer_xyz" / info.upstream_scene).string();
 }

@@ -35,22 +35,23 @@ struct EnvConfig {
     v.choice("variant", variant, {"fixed", "random"},
              "fixed: configuration sampled once per run, goal hidden; random: resampled per reset");
     v("seed", seed, "run seed; the fixed variant's configuration is drawn from it");
-    v("assets", assets, "empty for our scenes, else the Meta-World asset directory (upstream scenes)");
+    v("assets", assets,
+      "empty for our scenes, else the Meta-World asset directory (upstream scenes)");
     v.choice("reward", reward, {"sparse", "dense"}, "sparse success-1 as in LaGEA; dense = oracle");
   }
 };
 
 // Privileged state for feedback, shaping and tests (never part of the observation).
 struct StepInfo {
-  bool success = false;           // the task's success test on this step's state
-  std::array<double, 3> hand{};   // `hand` body position
-  std::array<double, 3> tcp{};    // finger-pad midpoint
-  std::array<double, 3> object{}; // task object position (observation slots 4:7)
-  std::array<double, 3> goal{};   // goal position (also when the goal slot is hidden)
-  double finger_opening = 0;      // observation slot 3
-  int num_contacts = 0;           // mjData::ncon
-  bool object_grasped = false;    // both pads touch the task's object
-  int elapsed_steps = 0;          // env steps since reset
+  bool success = false;            // the task's success test on this step's state
+  std::array<double, 3> hand{};    // `hand` body position
+  std::array<double, 3> tcp{};     // finger-pad midpoint
+  std::array<double, 3> object{};  // task object position (observation slots 4:7)
+  std::array<double, 3> goal{};    // goal position (also when the goal slot is hidden)
+  double finger_opening = 0;       // observation slot 3
+  int num_contacts = 0;            // mjData::ncon
+  bool object_grasped = false;     // both pads touch the task's object
+  int elapsed_steps = 0;           // env steps since reset
 };
 
 struct Step {

@@ -210,7 +210,7 @@ struct Sac::Impl {
   Actor actor;
   TwinCritic critic, target_critic;
   FlatParams actor_params, critic_params, target_params;  // the networks' storage
-  torch::Tensor log_alpha;  // (1)
+  torch::Tensor log_alpha;                                // (1)
   torch::optim::Adam actor_opt, critic_opt, alpha_opt;
 };
 

@@ -1,5 +1,7 @@
 // Registry-wide environment checks: determinism (observations and frames), the fixed variant,
 // the observation layout, truncation, and clear errors for bad names, paths and actions.
+#include "env/environment.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 #include <filesystem>
 
 #include "core/error.h"
-#include "env/environment.h"
 #include "tasks/registry.h"
 
 namespace lagea::env {
@@ -131,7 +132,8 @@ TEST_P(EnvTest, TruncatesAtHorizonAndNeverTerminates) {
 INSTANTIATE_TEST_SUITE_P(AllTasks, EnvTest, ::testing::ValuesIn(tasks::task_names()),
                          [](const auto& info) {
                            std::string name = info.param;
-                           for (char& ch : name) if (ch == '-') ch = '_';
+                           for (char& ch : name)
+                             if (ch == '-') ch = '_';
                            return name;
                          });
 
