@@ -3,11 +3,21 @@
 namespace lagea::cli {
 
 const std::vector<Command>& commands() {
+  // one command per line
+  // clang-format off
   static const std::vector<Command> table = {
-      render_command(),        tasks_command(), rollout_command(), goal_image_command(),
-      probe_encoder_command(), train_command(), eval_command(),    plot_command(),
-      reflect_command(),       sweep_command(),
+      render_command(),
+      tasks_command(),
+      rollout_command(),
+      goal_image_command(),
+      probe_encoder_command(),
+      train_command(),
+      eval_command(),
+      plot_command(),
+      reflect_command(),
+      sweep_command(),
   };
+  // clang-format on
   return table;
 }
 
