@@ -96,14 +96,16 @@ class HookDriver {
                 config.replay.capacity),
         rng_(7) {}
 
-  // Returns the episode's rows; the hook has seen its end and its feedback (drained).
-  EpisodeRows episode(int64_t id) {
+  // Returns the episode's rows; the hook has seen its end and its feedback (drained). Actions
+  // are random, or the scripted expert's (a success).
+  EpisodeRows episode(int64_t id, bool expert = false) {
     std::vector<float> obs = env_->reset(rng_.next_u64()).obs, action(env_->action_dim());
     hook_->on_reset(*env_);
     std::vector<float> before(hook_->frame_dim()), after(hook_->frame_dim());
     EpisodeRows rows{id, 0, 0, false, false};
     for (int t = 0; t < kHorizon; ++t) {
       for (float& a : action) a = static_cast<float>(rng_.uniform(-1, 1));
+      if (expert) action = env_->environment()->expert_action();
       EnvStep s = env_->step(action);
       hook_->on_step(*env_, s, before, after);
       int64_t row = buffer_.add({.obs = obs,
@@ -267,6 +269,29 @@ TEST(MethodHook, ResumedHookContinuesTheEpisode) {
   a.hook().reward(batch, 1000, ra, sa);
   b.hook().reward(batch, 1000, rb, sb);
   EXPECT_EQ(ra, rb);
+}
+
+// L_sym through the hook on real episodes: absent before its start step, trained from it once an
+// episode (the expert's) succeeded.
+TEST(MethodHook, SymmetricLossTrainsFromItsStartStepAfterASuccess) {
+  RunConfig config = tiny_config("lagea", {"shaping.align.sym_start_step=2000"});
+  HookDriver d(config, test_dir());
+  d.episode(0);
+  d.episode(1, /*expert=*/true);
+  ASSERT_GT(d.buffer().size(), 0);
+  const auto names = d.hook().stat_names();
+  const size_t sym = std::find(names.begin(), names.end(), "loss_sym") - names.begin();
+  ASSERT_LT(sym, names.size());
+  learn::Batch batch(d.buffer().layout(), 32);
+  Rng rng(3);
+  std::vector<float> reward(32);
+  std::vector<double> stats(names.size());
+  d.buffer().sample(rng, batch);
+  d.hook().reward(batch, 1999, reward, stats);
+  EXPECT_TRUE(std::isnan(stats[sym]));
+  d.hook().reward(batch, 2000, reward, stats);
+  EXPECT_TRUE(std::isfinite(stats[sym]));
+  EXPECT_GT(stats[sym], 0.0);
 }
 
 // ------------------------------------------------------------------ the whole loop
