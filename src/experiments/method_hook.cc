@@ -6,11 +6,13 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <optional>
+#include <thread>
 #include <type_traits>
 
 #include "core/error.h"
@@ -62,11 +64,16 @@ fs::path scratch_path(const void* owner) {
   return fs::temp_directory_path() / fmt::format("lagea_hook_{}_{}.pt", getpid(), owner);
 }
 
-// A finished episode waiting for its reflection.
+// A finished episode whose reflection has not entered its rows yet.
 struct Pending {
   int64_t first_row = 0;
   std::vector<float> weights;  // (T) key-frame weights; in vlm mode known only on delivery
   shaping::Episode episode;    // vlm mode: key frames wait for the VLM's indices
+  // filled when the reflection arrives
+  bool arrived = false;
+  bool ok = false;                  // a usable reflection (or free text) to embed
+  std::string text;                 // what gets embedded
+  std::vector<int> vlm_key_frames;  // the steps the reflection cited
 };
 
 class MethodHook final : public ShapingHook {
@@ -79,6 +86,9 @@ class MethodHook final : public ShapingHook {
         image_(encoders::make_image_encoder(c.image_encoder)),
         text_(encoders::make_text_encoder(c.text_encoder)),
         text_cache_(text_.get(), nullptr) {
+    if (config_.feedback_lag < 0) {
+      fail("config key 'hook.feedback_lag': {} must be >= 0", config_.feedback_lag);
+    }
     auto seed = static_cast<uint64_t>(c.env.seed);
     shaping::Dims dims{image_->dim(), text_->dim(), text_->dim()};
     method_ = shaping::make_method(c.train.method, c.shaping, dims,
@@ -121,7 +131,7 @@ class MethodHook final : public ShapingHook {
     if (recorder_) record(e, step.info);
   }
 
-  void on_episode_end(const EpisodeRows& rows, learn::ReplayBuffer&) override {
+  void on_episode_end(const EpisodeRows& rows, learn::ReplayBuffer& buffer) override {
     auto steps = static_cast<int64_t>(episode_success_.size());
     LAGEA_CHECK(steps == rows.length);
     shaping::Episode episode{
@@ -142,17 +152,15 @@ class MethodHook final : public ShapingHook {
     } else if (key_frames_by_vlm_) {
       method_->on_episode_end(pending.episode);  // dropped: no VLM indices, saliency fallback
     }
+    apply_through(rows.episode - config_.feedback_lag, buffer);
   }
 
-  void poll(learn::ReplayBuffer& buffer) override {
-    if (!async_) return;
-    for (const auto& delivery : async_->poll()) deliver(delivery, buffer);
-  }
-
-  void drain(learn::ReplayBuffer& buffer) override {
+  // Before a checkpoint: every submitted reflection arrives (and is logged); none is applied
+  // early, so a resumed run applies them at the same episode ends as one that never stopped.
+  void drain(learn::ReplayBuffer&) override {
     if (!async_) return;
     async_->wait_idle(config_.drain_timeout_s);
-    poll(buffer);
+    collect();
   }
 
   void reward(const learn::Batch& batch, int64_t step, std::span<float> reward,
@@ -180,6 +188,7 @@ class MethodHook final : public ShapingHook {
     put_vector(out, "hook.last_stats", last_stats_);
     out.put_value("hook.episodes_written", episodes_written_);
     if (async_) out.put_value("hook.feedback_counts", feedback_counts());
+    save_pending(out);
     int64_t log_bytes = fs::exists(log_path_) ? static_cast<int64_t>(fs::file_size(log_path_)) : 0;
     out.put_value("hook.log_bytes", log_bytes);
   }
@@ -201,6 +210,7 @@ class MethodHook final : public ShapingHook {
     if (in.has("hook.feedback_counts")) {
       counts_before_ = in.get_value<feedback::FeedbackStats>("hook.feedback_counts");
     }
+    restore_pending(in);
     // reflections logged after the checkpoint belong to a future this run no longer has
     auto log_bytes = in.get_value<int64_t>("hook.log_bytes");
     if (fs::exists(log_path_) && static_cast<int64_t>(fs::file_size(log_path_)) > log_bytes) {
@@ -244,22 +254,88 @@ class MethodHook final : public ShapingHook {
     recorder_->add(info, &frame);
   }
 
-  void deliver(const feedback::Delivery& d, learn::ReplayBuffer& buffer) {
-    if (!log_) log_ = std::make_unique<feedback::FeedbackLog>(log_path_.string());
-    log_->write(d);
-    auto it = pending_.find(static_cast<int64_t>(d.episode));
-    if (it == pending_.end()) return;
-    Pending p = std::move(it->second);
-    pending_.erase(it);
+  // Logs every reflection that arrived and keeps its result with its pending episode.
+  void collect() {
+    for (const auto& d : async_->poll()) {
+      if (!log_) log_ = std::make_unique<feedback::FeedbackLog>(log_path_.string());
+      log_->write(d);
+      auto it = pending_.find(static_cast<int64_t>(d.episode));
+      if (it == pending_.end()) continue;
+      Pending& p = it->second;
+      p.arrived = true;
+      p.ok = d.result.ok();
+      if (p.ok) p.text = d.result.embedding_text(instruction_);
+      if (d.result.reflection) p.vlm_key_frames = d.result.reflection->key_frame_indices;
+    }
+  }
+
+  // Writes the feedback of every pending episode up to `last` into its rows, in episode order,
+  // waiting for reflections still on their way (at most drain_timeout_s each).
+  void apply_through(int64_t last, learn::ReplayBuffer& buffer) {
+    while (!pending_.empty() && pending_.begin()->first <= last) {
+      auto& [episode, p] = *pending_.begin();
+      auto deadline =
+          std::chrono::steady_clock::now() + std::chrono::duration<double>(config_.drain_timeout_s);
+      for (collect(); !p.arrived && std::chrono::steady_clock::now() < deadline; collect()) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      }
+      apply(episode, p, buffer);  // never arrived: the rows keep zeros ("no feedback")
+      pending_.erase(pending_.begin());
+    }
+  }
+
+  void apply(int64_t episode, Pending& p, learn::ReplayBuffer& buffer) {
     if (key_frames_by_vlm_) {
-      if (d.result.reflection) p.episode.vlm_key_frames = d.result.reflection->key_frame_indices;
+      p.episode.vlm_key_frames = p.vlm_key_frames;
       p.weights = method_->on_episode_end(p.episode).weights;
     }
-    if (!d.result.ok()) return;  // no feedback: the rows keep zeros and are skipped
-    std::string text = d.result.embedding_text(instruction_);
-    encoders::Embeddings e = text_cache_.text(std::span(&text, 1));
-    buffer.write_feedback(static_cast<int64_t>(d.episode), p.first_row, p.weights, e.row(0));
+    if (!p.ok) return;  // no feedback: the rows keep zeros and are skipped
+    encoders::Embeddings e = text_cache_.text(std::span(&p.text, 1));
+    buffer.write_feedback(episode, p.first_row, p.weights, e.row(0));
     ++episodes_written_;
+  }
+
+  // Episodes whose feedback is not in their rows yet, with what arrived for them.
+  void save_pending(learn::ArchiveWriter& out) const {
+    std::vector<int64_t> ids;
+    for (const auto& [episode, p] : pending_) {
+      ids.push_back(episode);
+      std::string key = fmt::format("hook.pending.{}.", episode);
+      out.put_value(key + "first_row", p.first_row);
+      put_vector(out, key + "weights", p.weights);
+      put_vector(out, key + "arrival", std::vector<uint8_t>{p.arrived, p.ok});
+      out.put(key + "text", p.text);
+      put_vector(out, key + "vlm_key_frames", p.vlm_key_frames);
+      if (!key_frames_by_vlm_) continue;
+      at::Tensor frames = p.episode.frame_emb.contiguous();
+      put_vector(
+          out, key + "frames",
+          std::vector<float>(frames.data_ptr<float>(), frames.data_ptr<float>() + frames.numel()));
+      put_vector(out, key + "success", p.episode.success);
+    }
+    put_vector(out, "hook.pending", ids);
+  }
+
+  void restore_pending(const learn::ArchiveReader& in) {
+    pending_.clear();
+    for (int64_t episode : get_vector<int64_t>(in, "hook.pending")) {
+      std::string key = fmt::format("hook.pending.{}.", episode);
+      Pending p;
+      p.first_row = in.get_value<int64_t>(key + "first_row");
+      p.weights = get_vector<float>(in, key + "weights");
+      auto arrival = get_vector<uint8_t>(in, key + "arrival");
+      p.arrived = true;  // one that had not arrived never will: this session did not submit it
+      p.ok = arrival.at(0) && arrival.at(1);
+      p.text = in.get(key + "text");
+      p.vlm_key_frames = get_vector<int>(in, key + "vlm_key_frames");
+      if (key_frames_by_vlm_) {
+        auto frames = get_vector<float>(in, key + "frames");
+        p.episode.success = get_vector<uint8_t>(in, key + "success");
+        auto steps = static_cast<int64_t>(p.episode.success.size());
+        p.episode.frame_emb = view(frames, {steps, image_->dim()}).clone();
+      }
+      pending_.emplace(episode, std::move(p));
+    }
   }
 
   shaping::Batch shaping_batch(const learn::Batch& batch) const {

@@ -3,9 +3,9 @@
 //   on_step(env, step, before, after) after every env step: may write the frame embeddings of the
 //                                     frames before/after the action into the row's extras
 //   on_episode_end(episode, buffer)   after the last step: may compute key-frame weights and ask
-//                                     for feedback; results, now or later, go into that episode's
-//                                     rows through ReplayBuffer::write_feedback
-//   poll(buffer)                      every step: write feedback that arrived asynchronously
+//                                     for feedback; results go into that episode's rows through
+//                                     ReplayBuffer::write_feedback at a later episode end (a
+//                                     fixed point, so that runs are reproducible)
 //   reward(batch, step, reward)       every update: the reward SAC trains on for the sampled
 //                                     batch (may train the method's own heads on it)
 // plus drain() before a checkpoint and save()/restore() for the hook's own state (including any
@@ -56,7 +56,6 @@ class ShapingHook {
   virtual void on_step(TrainEnv& /*env*/, const EnvStep& /*step*/,
                        std::span<float> /*frame_before*/, std::span<float> /*frame_after*/) {}
   virtual void on_episode_end(const EpisodeRows& /*episode*/, learn::ReplayBuffer& /*buffer*/) {}
-  virtual void poll(learn::ReplayBuffer& /*buffer*/) {}
   virtual void drain(learn::ReplayBuffer& /*buffer*/) {}
 
   // Fills `reward` (batch.size) and `stats` (one value per stat_names() entry).

@@ -176,6 +176,7 @@ void run_sweep(const SweepPlan& plan, std::FILE* log) {
   StopHandlers handlers;
   bool forwarded = false;
   using Clock = std::chrono::steady_clock;
+  const auto sweep_start = Clock::now();
   std::map<pid_t, std::pair<SweepRun, Clock::time_point>> running;
   size_t next = 0, done = done_before;
   while ((next < todo.size() && !g_sweep_stop) || !running.empty()) {
@@ -183,7 +184,7 @@ void run_sweep(const SweepPlan& plan, std::FILE* log) {
       const SweepRun& r = todo[next++];
       fs::path child_log = r.dir.string() + ".log";
       running[spawn(child_args(plan, r), child_log)] = {r, Clock::now()};
-      fmt::print(log, "  start  {} (log {})\n", label(r), child_log.string());
+      fmt::print(log, "  start   {} (log {})\n", label(r), child_log.string());
       std::fflush(log);
     }
     int status = 0;
@@ -206,12 +207,19 @@ void run_sweep(const SweepPlan& plan, std::FILE* log) {
     auto summary = read_summary(run.dir);
     bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && finished(run);
     if (ok) ++done;
-    fmt::print(log, "  {} {} [{}/{}] {:.1f} min{}\n", ok ? "done  " : "FAILED", label(run), done,
-               total, minutes,
-               ok ? fmt::format(", eval success {:.2f}", summary.value("eval_success", 0.0))
-                  : fmt::format(" ({}; see {}.log)", exit_text(status), run.dir.string()));
+    std::string what = fmt::format("{} [{}/{}] {:.1f} min", label(run), done, total, minutes);
+    if (ok) {
+      fmt::print(log, "  done    {}, eval success {:.2f}\n", what,
+                 summary.value("eval_success", 0.0));
+    } else if (!summary.is_null() && summary.value("interrupted", false)) {
+      fmt::print(log, "  stopped {} (checkpointed)\n", what);
+    } else {
+      fmt::print(log, "  FAILED  {} ({}; see {}.log)\n", what, exit_text(status), run.dir.string());
+    }
     std::fflush(log);
   }
+  fmt::print(log, "sweep session: {} of {} runs finished, {:.1f} min of wall-clock\n", done, total,
+             std::chrono::duration<double>(Clock::now() - sweep_start).count() / 60);
   if (g_sweep_stop) fmt::print(log, "sweep stopped: rerun the same command to continue\n");
 }
 

@@ -142,7 +142,6 @@ class Trainer {
     state_.success_any = state_.success_any || s.success;
     ++state_.episode_step;
     ++state_.step;
-    hook_->poll(buffer_);
     if (!random) update();
     if (s.terminated || s.truncated) {
       end_episode(s.success);

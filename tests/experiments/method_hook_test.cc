@@ -85,15 +85,16 @@ std::vector<nlohmann::json> read_jsonl(const fs::path& path) {
   return lines;
 }
 
-// Drives a hook through one random-action episode by hand, as the training loop does.
+// Drives a hook through one random-action episode by hand, as the training loop does. Its
+// episodes' feedback lands in their rows at their own end (hook.feedback_lag 0) unless asked.
 class HookDriver {
  public:
-  explicit HookDriver(const RunConfig& config, const fs::path& dir)
-      : config_(config),
-        hook_(make_hook(config, dir)),
-        env_(make_metaworld_env(config.env)),
+  explicit HookDriver(RunConfig config, const fs::path& dir, int feedback_lag = 0)
+      : config_(with_lag(std::move(config), feedback_lag)),
+        hook_(make_hook(config_, dir)),
+        env_(make_metaworld_env(config_.env)),
         buffer_({env_->obs_dim(), env_->action_dim(), hook_->frame_dim(), hook_->feedback_dim()},
-                config.replay.capacity),
+                config_.replay.capacity),
         rng_(7) {}
 
   // Returns the episode's rows; the hook has seen its end and its feedback (drained). Actions
@@ -139,6 +140,11 @@ class HookDriver {
   const std::vector<float>& last_after() const { return last_after_; }
 
  private:
+  static RunConfig with_lag(RunConfig c, int lag) {
+    c.hook.feedback_lag = lag;
+    return c;
+  }
+
   RunConfig config_;
   std::unique_ptr<ShapingHook> hook_;
   std::unique_ptr<TrainEnv> env_;
@@ -197,6 +203,23 @@ TEST(MethodHook, FeedbackEmbeddingAndSaliencyWeightsReachTheEpisodesRows) {
   EXPECT_NEAR(mean, 1.0, 1e-4);
   EXPECT_GT(*std::max_element(w.begin(), w.end()), 2.0);  // peaks on key frames
   EXPECT_NEAR(w.front(), w.back(), 1e-6);                 // both endpoints are key frames
+}
+
+// With hook.feedback_lag 1 an episode's feedback enters its rows when the next episode ends,
+// whenever the reflection arrived: the same steps in every run.
+TEST(MethodHook, FeedbackEntersTheRowsOneEpisodeLater) {
+  fs::path dir = test_dir();
+  HookDriver d(tiny_config("lagea"), dir, /*feedback_lag=*/1);
+  auto has_feedback = [&d](const EpisodeRows& rows) {
+    auto f = d.buffer().feedback(rows.first_row + 17);
+    return std::any_of(f.begin(), f.end(), [](float x) { return x != 0; });
+  };
+  EpisodeRows first = d.episode(0);
+  EXPECT_EQ(read_jsonl(dir / "feedback.jsonl").size(), 1u);  // arrived and logged
+  EXPECT_FALSE(has_feedback(first));                         // not applied yet
+  EpisodeRows second = d.episode(1);
+  EXPECT_TRUE(has_feedback(first));
+  EXPECT_FALSE(has_feedback(second));
 }
 
 TEST(MethodHook, UniformKeyFramesGiveUnitWeights) {
@@ -360,7 +383,8 @@ TEST_P(EveryMethod, TrainsThreeEpisodesWithFiniteLosses) {
   bool feedback = GetParam() == "lagea";
   EXPECT_EQ(run.feedback.size(), feedback ? 3u : 0u);  // drained at the closing checkpoint
   if (!feedback) return;
-  EXPECT_EQ(run.column("fb_episodes_written").back(), 2);                 // before episode 2 ended
+  // episode 0's feedback entered its rows when episode 1 ended (hook.feedback_lag 1)
+  EXPECT_EQ(run.column("fb_episodes_written").back(), 1);
   for (double l : run.column("loss_bce")) EXPECT_TRUE(std::isfinite(l));  // heads train
 }
 
