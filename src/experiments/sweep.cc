@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "experiments/run_config.h"
 #include "experiments/run_dir.h"
 #include "shaping/method.h"
 #include "tasks/registry.h"
@@ -73,6 +74,8 @@ void check_plan(const SweepPlan& p) {
   for (int64_t s : p.seeds) {
     if (s < 0) fail("sweep seed {} must be >= 0", s);
   }
+  RunConfig config;
+  configure(config, "", p.sets);  // a bad --set fails here, not in every run
 }
 
 // summary.json of a run, or null when there is none yet.

@@ -172,6 +172,9 @@ TEST(Sweep, RefusesABadPlan) {
   SweepPlan no_steps = p;
   no_steps.steps = 0;
   EXPECT_NE(error_of(no_steps).find("--steps 0"), std::string::npos);
+  SweepPlan bad_set = p;
+  bad_set.sets = {"sac.hiden=3"};
+  EXPECT_NE(error_of(bad_set).find("sac.hiden"), std::string::npos);
   SweepPlan no_seeds = p;
   no_seeds.seeds.clear();
   EXPECT_NE(error_of(no_seeds).find("at least one"), std::string::npos);
