@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 
 #include "cli/command.h"
+#include "core/error.h"
 #include "experiments/run_dir.h"
 #include "experiments/sweep.h"
 
@@ -33,9 +34,15 @@ Command sweep_command() {
             sub.add_option("--out", p->out, "sweep directory (rerun to continue)")
                 ->capture_default_str();
             sub.add_option("--set", p->sets, "key=value config override for every run");
-            return [p]() -> nlohmann::json {
+            auto report_only = std::make_shared<bool>(false);
+            sub.add_flag("--report-only", *report_only,
+                         "train nothing: tabulate the runs already finished");
+            return [p, report_only]() -> nlohmann::json {
               p->program = std::filesystem::read_symlink("/proc/self/exe").string();
-              experiments::run_sweep(*p);
+              if (*report_only && !std::filesystem::is_directory(p->out)) {
+                fail("--report-only: there is no sweep directory '{}'", p->out.string());
+              }
+              if (!*report_only) experiments::run_sweep(*p);
               auto outcomes = experiments::collect_sweep(*p);
               auto md = experiments::sweep_markdown(*p, outcomes);
               experiments::write_file_atomic(p->out / "results.md", md);
