@@ -79,8 +79,8 @@ class Lagea : public MethodBase {
   }
 
   // The batch in head space. The head update and the shaped reward share this one forward
-  // pass, so the reward sees the heads as they were before this update's Adam step (one step of
-  // lr 1e-4 apart from "after"; half the head forwards of recomputing: bench/ in README).
+  // pass, so the reward sees the heads as they were before this update's Adam step (one Adam
+  // step of lr 1e-4 apart), which saves a second pass of the batch through E_i and E_f.
   // Only the rows the alignment losses use carry gradients.
   ShapedInputs project(const Batch& b, const at::Tensor& has_fb, bool train) const {
     std::optional<torch::NoGradGuard> no_grad;
