@@ -149,8 +149,10 @@ class MethodHook final : public ShapingHook {
     }
     if (async_->submit(static_cast<uint64_t>(rows.episode), recorder_->take())) {
       pending_.emplace(rows.episode, std::move(pending));
-    } else if (key_frames_by_vlm_) {
-      method_->on_episode_end(pending.episode);  // dropped: no VLM indices, saliency fallback
+      ++counts_.submitted;
+    } else {
+      ++counts_.dropped;
+      if (key_frames_by_vlm_) method_->on_episode_end(pending.episode);  // saliency fallback
     }
     apply_through(rows.episode - config_.feedback_lag, buffer);
   }
@@ -187,7 +189,7 @@ class MethodHook final : public ShapingHook {
     put_vector(out, "hook.episode_infos", episode_infos_);
     put_vector(out, "hook.last_stats", last_stats_);
     out.put_value("hook.episodes_written", episodes_written_);
-    if (async_) out.put_value("hook.feedback_counts", feedback_counts());
+    out.put_value("hook.feedback_counts", counts_);
     save_pending(out);
     int64_t log_bytes = fs::exists(log_path_) ? static_cast<int64_t>(fs::file_size(log_path_)) : 0;
     out.put_value("hook.log_bytes", log_bytes);
@@ -207,9 +209,7 @@ class MethodHook final : public ShapingHook {
     episode_infos_ = get_vector<env::StepInfo>(in, "hook.episode_infos");
     last_stats_ = get_vector<double>(in, "hook.last_stats");
     episodes_written_ = in.get_value<int64_t>("hook.episodes_written");
-    if (in.has("hook.feedback_counts")) {
-      counts_before_ = in.get_value<feedback::FeedbackStats>("hook.feedback_counts");
-    }
+    counts_ = in.get_value<feedback::FeedbackStats>("hook.feedback_counts");
     restore_pending(in);
     // reflections logged after the checkpoint belong to a future this run no longer has
     auto log_bytes = in.get_value<int64_t>("hook.log_bytes");
@@ -289,7 +289,11 @@ class MethodHook final : public ShapingHook {
       p.episode.vlm_key_frames = p.vlm_key_frames;
       p.weights = method_->on_episode_end(p.episode).weights;
     }
-    if (!p.ok) return;  // no feedback: the rows keep zeros and are skipped
+    ++counts_.delivered;
+    if (!p.ok) {  // no feedback: the rows keep zeros and are skipped
+      ++counts_.failed;
+      return;
+    }
     encoders::Embeddings e = text_cache_.text(std::span(&p.text, 1));
     buffer.write_feedback(episode, p.first_row, p.weights, e.row(0));
     ++episodes_written_;
@@ -376,17 +380,10 @@ class MethodHook final : public ShapingHook {
       std::fill(fb.begin(), fb.end(), NAN);
       return;
     }
-    feedback::FeedbackStats s = feedback_counts();
+    const feedback::FeedbackStats& s = counts_;
     std::array<double, 5> counts = {double(s.submitted), double(s.delivered), double(s.failed),
                                     double(s.dropped), double(episodes_written_)};
     std::copy(counts.begin(), counts.end(), fb.begin());
-  }
-
-  // The feedback counts of the whole run: this session's plus those of the sessions before.
-  feedback::FeedbackStats feedback_counts() const {
-    feedback::FeedbackStats now = async_->stats();
-    return {counts_before_.submitted + now.submitted, counts_before_.delivered + now.delivered,
-            counts_before_.failed + now.failed, counts_before_.dropped + now.dropped};
   }
 
   MethodHookConfig config_;
@@ -405,8 +402,10 @@ class MethodHook final : public ShapingHook {
   std::vector<env::StepInfo> episode_infos_;  // (T) privileged states, to rebuild on resume
   std::map<int64_t, Pending> pending_;        // episode id -> rows waiting for feedback
   std::unique_ptr<feedback::FeedbackLog> log_;
-  int64_t episodes_written_ = 0;                    // episodes whose rows got a feedback embedding
-  feedback::FeedbackStats counts_before_;           // earlier sessions' counts (resumed runs)
+  int64_t episodes_written_ = 0;  // episodes whose rows got a feedback embedding
+  // Episodes submitted or dropped, and reflections delivered into rows (failed: without
+  // feedback), counted where the loop stands, not where the worker is: reproducible.
+  feedback::FeedbackStats counts_;
   std::vector<double> last_stats_;                  // (kShapingStats) last reported values
   std::unique_ptr<feedback::AsyncFeedback> async_;  // last member: its workers stop first
 };
