@@ -31,8 +31,15 @@ find_path(MUJOCO_INCLUDE mujoco/mujoco.h REQUIRED)
 find_path(EGL_INCLUDE EGL/egl.h REQUIRED)
 find_path(OSMESA_INCLUDE GL/osmesa.h REQUIRED)
 find_package(Torch REQUIRED)
+# oneDNN's GEMM for the learners' linear layers (learn/linear.h says why). Its CMake package
+# demands OpenCL, which we do not use, so the library and header are found directly.
+find_library(DNNL_LIB dnnl REQUIRED)
+find_path(DNNL_INCLUDE oneapi/dnnl/dnnl.h REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 
+add_library(dnnl::dnnl UNKNOWN IMPORTED)
+set_target_properties(dnnl::dnnl PROPERTIES IMPORTED_LOCATION ${DNNL_LIB}
+                      INTERFACE_INCLUDE_DIRECTORIES ${DNNL_INCLUDE})
 add_library(mujoco::mujoco UNKNOWN IMPORTED)
 set_target_properties(mujoco::mujoco PROPERTIES IMPORTED_LOCATION ${MUJOCO_LIB}
                       INTERFACE_INCLUDE_DIRECTORIES ${MUJOCO_INCLUDE})

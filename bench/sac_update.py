@@ -1,12 +1,14 @@
 #!/usr/bin/python3
 """The SAC update of src/learn/sac.cc written the usual PyTorch way (CleanRL style: two critic
-modules, plain backward passes), timed for sac_update_bench. Prints one line: ms per update,
-the best block of --block updates (the machine is shared; the minimum is the least disturbed).
+modules, plain backward passes), timed for sac_update_bench. It warms up, then serves blocks:
+for each line N read from stdin it runs N updates and prints one line, the ms per update. The
+benchmark alternates these blocks with its own, so machine drift hits both sides alike.
 
-Run with Debian's interpreter: /usr/bin/python3 bench/sac_update.py --threads 1
+Run with Debian's interpreter: echo 20 | /usr/bin/python3 bench/sac_update.py --threads 1
 """
 import argparse
 import math
+import sys
 import time
 
 import torch
@@ -37,8 +39,6 @@ class Actor(nn.Module):
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--threads", type=int, default=1)
-    p.add_argument("--blocks", type=int, default=10)
-    p.add_argument("--block", type=int, default=20)
     p.add_argument("--batch", type=int, default=256)
     args = p.parse_args()
     torch.set_num_threads(args.threads)
@@ -86,13 +86,12 @@ def main():
 
     for _ in range(20):
         update()
-    best = float("inf")
-    for _ in range(args.blocks):
+    for line in sys.stdin:
+        n = int(line)
         start = time.perf_counter()
-        for _ in range(args.block):
+        for _ in range(n):
             update()
-        best = min(best, (time.perf_counter() - start) * 1000 / args.block)
-    print(f"{best:.3f}")
+        print(f"{(time.perf_counter() - start) * 1000 / n:.4f}", flush=True)
 
 
 if __name__ == "__main__":

@@ -3,20 +3,27 @@
 // in the same run; and, with --memory, the resident memory of a full 500k replay buffer with
 // two 1024-float frame embeddings and a 768-float feedback embedding per row.
 //
-//   build-*/bench/sac_update_bench [--blocks N]       timing table and ratio
-// Each side reports its best block of 20 updates out of N (default 10): on a shared machine the
-// minimum is the least disturbed estimate, and both sides are treated alike.
-//   build-*/bench/sac_update_bench --memory           buffer memory, computed and measured
+//   build-*/bench/sac_update_bench [--blocks N] [--threads T]   timing table and ratio
+// The two sides take turns, one block of 20 updates each, N times (default 30), so that drift
+// of a shared machine hits both alike. Each side reports its median and best block; the ratio
+// is Python's median over ours (and the best-block ratio beside it).
+//   build-*/bench/sac_update_bench --memory                     buffer memory, computed and
+//   measured
 #include <fmt/format.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "core/allocator.h"
 #include "core/rng.h"
 #include "learn/replay_buffer.h"
 #include "learn/sac.h"
@@ -29,50 +36,113 @@ constexpr int kObs = 39, kAction = 4;
 
 constexpr int kBlock = 20;
 
-double libtorch_ms(int threads, int blocks) {
-  learn::set_torch_threads(threads);
-  learn::SacConfig config;
-  learn::ReplayLayout layout{kObs, kAction};
-  learn::ReplayBuffer buffer(layout, 10'000);
-  Rng rng(0);
-  std::vector<float> obs(kObs), next(kObs), action(kAction);
-  for (int i = 0; i < 10'000; ++i) {
-    for (auto& x : obs) x = float(rng.normal());
-    for (auto& x : next) x = float(rng.normal());
-    for (auto& x : action) x = float(rng.uniform(-1, 1));
-    buffer.add({.obs = obs, .action = action, .reward = -1, .next_obs = next});
-  }
-  learn::Sac sac(config, kObs, kAction, 0);
-  learn::Batch batch(layout, config.batch_size);
-  auto run = [&](int n) {
-    for (int i = 0; i < n; ++i) {
-      buffer.sample(rng, batch);
-      sac.update(batch, batch.reward);
+// Our update on synthetic replay rows; block(n) runs n updates and returns ms per update.
+class LibtorchSide {
+ public:
+  LibtorchSide()
+      : buffer_(layout_, 10'000),
+        sac_(config_, kObs, kAction, 0),
+        batch_(layout_, config_.batch_size) {
+    std::vector<float> obs(kObs), next(kObs), action(kAction);
+    for (int i = 0; i < 10'000; ++i) {
+      for (auto& x : obs) x = float(rng_.normal());
+      for (auto& x : next) x = float(rng_.normal());
+      for (auto& x : action) x = float(rng_.uniform(-1, 1));
+      buffer_.add({.obs = obs, .action = action, .reward = -1, .next_obs = next});
     }
-  };
-  run(kBlock);
-  double best = 1e300;
-  for (int b = 0; b < blocks; ++b) {
-    auto start = std::chrono::steady_clock::now();
-    run(kBlock);
-    best = std::min(
-        best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                      .count() /
-                  kBlock);
+    block(kBlock);  // warm-up
   }
-  return best;
+  double block(int n) {
+    auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < n; ++i) {
+      buffer_.sample(rng_, batch_);
+      sac_.update(batch_, batch_.reward);
+    }
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+               .count() /
+           n;
+  }
+
+ private:
+  learn::SacConfig config_;
+  learn::ReplayLayout layout_{kObs, kAction};
+  learn::ReplayBuffer buffer_;
+  Rng rng_{0};
+  learn::Sac sac_;
+  learn::Batch batch_;
+};
+
+// bench/sac_update.py as a child process that runs a block whenever asked (it warms up first).
+class PythonSide {
+ public:
+  explicit PythonSide(int threads) {
+    // the malloc settings keep_freed_heap_memory() gives our side, so the ratio compares the
+    // updates and not the allocators (a GLIBC_TUNABLES of the caller's own wins)
+    ::setenv("GLIBC_TUNABLES",
+             "glibc.malloc.mmap_threshold=33554432:glibc.malloc.trim_threshold=1073741824", 0);
+    int to_child[2], from_child[2];
+    if (::pipe(to_child) != 0 || ::pipe(from_child) != 0) throw std::runtime_error("pipe failed");
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, to_child[0], STDIN_FILENO);
+    posix_spawn_file_actions_adddup2(&actions, from_child[1], STDOUT_FILENO);
+    posix_spawn_file_actions_addclose(&actions, to_child[1]);
+    posix_spawn_file_actions_addclose(&actions, from_child[0]);
+    std::string script = std::string(LAGEA_SOURCE_DIR) + "/bench/sac_update.py";
+    std::string thread_arg = std::to_string(threads);
+    const char* argv[] = {"/usr/bin/python3", script.c_str(), "--threads", thread_arg.c_str(),
+                          nullptr};
+    int err = posix_spawn(&pid_, argv[0], &actions, nullptr, const_cast<char**>(argv), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    ::close(to_child[0]);
+    ::close(from_child[1]);
+    if (err != 0) throw std::runtime_error("cannot start /usr/bin/python3");
+    in_ = ::fdopen(to_child[1], "w");
+    out_ = ::fdopen(from_child[0], "r");
+  }
+  ~PythonSide() {
+    std::fclose(in_);  // end of input: the script exits
+    std::fclose(out_);
+    ::waitpid(pid_, nullptr, 0);
+  }
+  double block(int n) {
+    std::fprintf(in_, "%d\n", n);
+    std::fflush(in_);
+    char line[64] = {};
+    if (!std::fgets(line, sizeof line, out_)) {
+      throw std::runtime_error("bench/sac_update.py stopped (is python3-torch installed?)");
+    }
+    return std::atof(line);
+  }
+
+ private:
+  pid_t pid_ = -1;
+  std::FILE* in_ = nullptr;
+  std::FILE* out_ = nullptr;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  size_t mid = v.size() / 2;
+  return v.size() % 2 ? v[mid] : 0.5 * (v[mid - 1] + v[mid]);
 }
 
-double python_ms(int threads, int blocks) {
-  std::string cmd =
-      fmt::format("/usr/bin/python3 {}/bench/sac_update.py --threads {} --blocks {} --block {}",
-                  LAGEA_SOURCE_DIR, threads, blocks, kBlock);
-  std::FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) return -1;
-  char line[64] = {};
-  bool ok = std::fgets(line, sizeof line, pipe) != nullptr;
-  ::pclose(pipe);
-  return ok ? std::atof(line) : -1;
+void compare(int threads, int blocks) {
+  learn::set_torch_threads(threads);
+  LibtorchSide ours;
+  PythonSide python(threads);
+  std::vector<double> ours_ms, python_ms;
+  for (int b = 0; b < blocks; ++b) {
+    ours_ms.push_back(ours.block(kBlock));
+    python_ms.push_back(python.block(kBlock));
+  }
+  double ours_median = median(ours_ms), python_median = median(python_ms);
+  double ours_best = *std::min_element(ours_ms.begin(), ours_ms.end());
+  double python_best = *std::min_element(python_ms.begin(), python_ms.end());
+  fmt::print("{:>8} {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f} {:>8.2f} {:>8.2f}\n", threads, ours_median,
+             ours_best, python_median, python_best, python_median / ours_median,
+             python_best / ours_best);
+  std::fflush(stdout);
 }
 
 int64_t resident_kib() {
@@ -119,7 +189,8 @@ void memory() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int blocks = 10;
+  keep_freed_heap_memory();  // as the lagea binary does; the Python child gets the same below
+  int blocks = 30;
   std::vector<int> thread_counts = {1, 2};
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--memory")) {
@@ -132,15 +203,12 @@ int main(int argc, char** argv) {
   }
   const char* kernels = std::getenv("OPENBLAS_CORETYPE");
   fmt::print(
-      "SAC update, batch 256, 256-256 MLPs: best of {} blocks of {} updates, ms/update "
-      "(OPENBLAS_CORETYPE={})\n",
+      "SAC update, batch 256, 256-256 MLPs: {} alternating blocks of {} updates per side, "
+      "ms/update (OPENBLAS_CORETYPE={})\n",
       blocks, kBlock, kernels ? kernels : "unset: detected");
-  fmt::print("{:>8} {:>14} {:>14} {:>8}\n", "threads", "libtorch ms", "python ms", "ratio");
-  for (int threads : thread_counts) {
-    double ours = libtorch_ms(threads, blocks);
-    double py = python_ms(threads, blocks);
-    fmt::print("{:>8} {:>14.3f} {:>14.3f} {:>8.2f}\n", threads, ours, py, py > 0 ? py / ours : 0.0);
-    std::fflush(stdout);
-  }
+  fmt::print("{:>8} {:>19} {:>19} {:>17}\n", "", "libtorch (ours)", "python3-torch", "ratio");
+  fmt::print("{:>8} {:>9} {:>9} {:>9} {:>9} {:>8} {:>8}\n", "threads", "median", "best", "median",
+             "best", "median", "best");
+  for (int threads : thread_counts) compare(threads, blocks);
   return 0;
 }

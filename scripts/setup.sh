@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 packages=(
   build-essential cmake pkg-config ccache git
   libmujoco-dev libegl-dev libosmesa6-dev libgl-dev
-  libtorch-dev libopenblas0-openmp python3-torch
+  libtorch-dev libopenblas0-openmp libdnnl-dev python3-torch
   nlohmann-json3-dev libcli11-dev libfmt-dev libspdlog-dev libpng-dev libgif-dev
   libcpp-httplib-dev libeigen3-dev libtomlplusplus-dev
   libgtest-dev libgmock-dev libbenchmark-dev zlib1g-dev

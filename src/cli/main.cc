@@ -4,10 +4,12 @@
 #include <iostream>
 
 #include "cli/command.h"
+#include "core/allocator.h"
 #include "core/error.h"
 
 int main(int argc, char** argv) {
   using namespace lagea::cli;
+  lagea::keep_freed_heap_memory();
   CLI::App app{"lagea: language-guided reward shaping for robot manipulation RL (LaGEA)"};
   app.require_subcommand(1);
   bool json = false;

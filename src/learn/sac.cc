@@ -10,20 +10,27 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "learn/linear.h"
 
 namespace lagea::learn {
 namespace {
 
 // ---------------------------------------------------------------------------------- networks
 
-// Linear-ReLU-Linear-ReLU-Linear. (Measured here: batched-matmul "ensemble" critics are ~2x
-// slower than plain addmm layers on this CPU build, so each critic is its own MLP.)
+// Linear-ReLU-Linear-ReLU-Linear; the modules hold the parameters, learn::linear does the math.
+// (Measured here: batched-matmul "ensemble" critics are ~2x slower than plain GEMM layers on
+// this CPU build, so each critic is its own MLP.)
 struct MlpImpl : torch::nn::Module {
   MlpImpl(int in, int hidden, int out)
       : l1(register_module("l1", torch::nn::Linear(in, hidden))),
         l2(register_module("l2", torch::nn::Linear(hidden, hidden))),
         l3(register_module("l3", torch::nn::Linear(hidden, out))) {}
-  torch::Tensor forward(const torch::Tensor& x) { return l3(torch::relu(l2(torch::relu(l1(x))))); }
+  torch::Tensor forward(const torch::Tensor& x) {
+    auto layer = [](torch::nn::Linear& l, const torch::Tensor& in) {
+      return linear(in, l->weight, l->bias);
+    };
+    return layer(l3, torch::relu(layer(l2, torch::relu(layer(l1, x)))));
+  }
   torch::nn::Linear l1, l2, l3;
 };
 TORCH_MODULE(Mlp);
@@ -51,18 +58,6 @@ struct TwinCriticImpl : torch::nn::Module {
   Mlp q1, q2;
 };
 TORCH_MODULE(TwinCritic);
-
-// PyTorch's nn.Linear default, U(-1/sqrt(fan_in), 1/sqrt(fan_in)), drawn from our generator.
-void init_uniform(torch::nn::Module& module, at::Generator& gen) {
-  torch::NoGradGuard no_grad;
-  for (auto& child : module.modules(/*include_self=*/false)) {
-    if (auto* layer = child->as<torch::nn::LinearImpl>()) {
-      double bound = 1.0 / std::sqrt(static_cast<double>(layer->weight.size(1)));
-      layer->weight.uniform_(-bound, bound, gen);
-      layer->bias.uniform_(-bound, bound, gen);
-    }
-  }
-}
 
 // A module's parameters moved into one contiguous tensor (values) with one contiguous gradient
 // (grads); each parameter becomes a view of both. Adam, zeroing and the Polyak update then run

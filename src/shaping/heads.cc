@@ -2,10 +2,9 @@
 
 #include <torch/torch.h>
 
-#include <cmath>
-
 #include "core/error.h"
 #include "core/rng.h"
+#include "learn/linear.h"
 #include "shaping/state_archive.h"
 
 namespace lagea::shaping {
@@ -14,23 +13,23 @@ namespace {
 torch::nn::Sequential make_mlp(int64_t in, const HeadConfig& c, at::Generator& gen) {
   torch::nn::Sequential mlp(torch::nn::Linear(in, c.hidden), torch::nn::ReLU(),
                             torch::nn::Linear(c.hidden, c.out));
-  torch::NoGradGuard no_grad;
-  // own generator instead of torch's global one: runs are reproducible from the run seed
-  for (const auto& module : mlp->modules(false)) {
-    if (auto* linear = module->as<torch::nn::LinearImpl>()) {
-      double bound = 1.0 / std::sqrt(static_cast<double>(linear->weight.size(1)));
-      linear->weight.uniform_(-bound, bound, gen);
-      linear->bias.uniform_(-bound, bound, gen);
-    }
-  }
+  learn::init_uniform(*mlp, gen);
   return mlp;
+}
+
+// The Sequential holds the parameters (and names them in checkpoints); learn::linear computes.
+at::Tensor forward(torch::nn::Sequential mlp, const at::Tensor& rows) {  // a shared handle
+  const auto& first = *mlp[0]->as<torch::nn::LinearImpl>();
+  const auto& second = *mlp[2]->as<torch::nn::LinearImpl>();
+  at::Tensor hidden = torch::relu(learn::linear(rows, first.weight, first.bias));
+  return learn::linear(hidden, second.weight, second.bias);
 }
 
 at::Tensor project(torch::nn::Sequential mlp, const at::Tensor& x) {
   bool vector = x.dim() == 1;
   at::Tensor rows = vector ? x.unsqueeze(0) : x;
   at::Tensor z = torch::nn::functional::normalize(
-      mlp->forward(rows), torch::nn::functional::NormalizeFuncOptions().dim(1).eps(1e-8));
+      forward(mlp, rows), torch::nn::functional::NormalizeFuncOptions().dim(1).eps(1e-8));
   return vector ? z.squeeze(0) : z;
 }
 
