@@ -6,13 +6,11 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <optional>
-#include <thread>
 #include <type_traits>
 
 #include "core/error.h"
@@ -274,10 +272,9 @@ class MethodHook final : public ShapingHook {
   void apply_through(int64_t last, learn::ReplayBuffer& buffer) {
     while (!pending_.empty() && pending_.begin()->first <= last) {
       auto& [episode, p] = *pending_.begin();
-      auto deadline =
-          std::chrono::steady_clock::now() + std::chrono::duration<double>(config_.drain_timeout_s);
-      for (collect(); !p.arrived && std::chrono::steady_clock::now() < deadline; collect()) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      collect();
+      if (!p.arrived && async_->wait_for(static_cast<uint64_t>(episode), config_.drain_timeout_s)) {
+        collect();
       }
       apply(episode, p, buffer);  // never arrived: the rows keep zeros ("no feedback")
       pending_.erase(pending_.begin());

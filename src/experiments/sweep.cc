@@ -18,6 +18,7 @@
 #include "core/error.h"
 #include "experiments/run_config.h"
 #include "experiments/run_dir.h"
+#include "experiments/stop_signals.h"
 #include "shaping/method.h"
 #include "tasks/registry.h"
 
@@ -28,31 +29,6 @@ namespace lagea::experiments {
 namespace fs = std::filesystem;
 
 namespace {
-
-volatile std::sig_atomic_t g_sweep_stop = 0;
-void request_sweep_stop(int) { g_sweep_stop = 1; }
-
-// SIGINT/SIGTERM handlers for the sweep's lifetime, installed without SA_RESTART so that a
-// signal interrupts waitpid() and the sweep can pass the stop on to its children.
-class StopHandlers {
- public:
-  StopHandlers() {
-    struct sigaction stop = {};
-    stop.sa_handler = request_sweep_stop;
-    ::sigemptyset(&stop.sa_mask);
-    ::sigaction(SIGINT, &stop, &old_int_);
-    ::sigaction(SIGTERM, &stop, &old_term_);
-  }
-  StopHandlers(const StopHandlers&) = delete;
-  StopHandlers& operator=(const StopHandlers&) = delete;
-  ~StopHandlers() {
-    ::sigaction(SIGINT, &old_int_, nullptr);
-    ::sigaction(SIGTERM, &old_term_, nullptr);
-  }
-
- private:
-  struct sigaction old_int_ = {}, old_term_ = {};
-};
 
 void check_plan(const SweepPlan& p) {
   if (p.methods.empty() || p.tasks.empty() || p.seeds.empty()) {
@@ -167,23 +143,23 @@ std::vector<SweepRun> sweep_runs(const SweepPlan& plan) {
 void run_sweep(const SweepPlan& plan, std::FILE* log) {
   check_plan(plan);
   fs::create_directories(plan.out);
+  const std::vector<SweepRun> runs = sweep_runs(plan);
   std::vector<SweepRun> todo;
-  for (auto& r : sweep_runs(plan)) {
+  for (const auto& r : runs) {
     if (!finished(r)) todo.push_back(r);
   }
-  const size_t total = sweep_runs(plan).size(), done_before = total - todo.size();
+  const size_t total = runs.size(), done_before = total - todo.size();
   fmt::print(log, "sweep {}: {} runs, {} finished before, {} to train, {} at a time\n",
              plan.out.string(), total, done_before, todo.size(), plan.jobs);
   std::fflush(log);
-  g_sweep_stop = 0;
-  StopHandlers handlers;
+  StopSignals stop;
   bool forwarded = false;
   using Clock = std::chrono::steady_clock;
   const auto sweep_start = Clock::now();
   std::map<pid_t, std::pair<SweepRun, Clock::time_point>> running;
   size_t next = 0, done = done_before;
-  while ((next < todo.size() && !g_sweep_stop) || !running.empty()) {
-    while (!g_sweep_stop && next < todo.size() && running.size() < size_t(plan.jobs)) {
+  while ((next < todo.size() && !stop.requested()) || !running.empty()) {
+    while (!stop.requested() && next < todo.size() && running.size() < size_t(plan.jobs)) {
       const SweepRun& r = todo[next++];
       fs::path child_log = r.dir.string() + ".log";
       running[spawn(child_args(plan, r), child_log)] = {r, Clock::now()};
@@ -196,7 +172,7 @@ void run_sweep(const SweepPlan& plan, std::FILE* log) {
       if (errno != EINTR) break;
       // a stop signal: ask every child to checkpoint and stop (a terminal's ^C reaches them
       // anyway; a kill of the sweep alone does not)
-      if (g_sweep_stop && !forwarded) {
+      if (stop.requested() && !forwarded) {
         for (const auto& [child, run] : running) ::kill(child, SIGINT);
         forwarded = true;
       }
@@ -223,7 +199,7 @@ void run_sweep(const SweepPlan& plan, std::FILE* log) {
   }
   fmt::print(log, "sweep session: {} of {} runs finished, {:.1f} min of wall-clock\n", done, total,
              std::chrono::duration<double>(Clock::now() - sweep_start).count() / 60);
-  if (g_sweep_stop) fmt::print(log, "sweep stopped: rerun the same command to continue\n");
+  if (stop.requested()) fmt::print(log, "sweep stopped: rerun the same command to continue\n");
 }
 
 std::vector<SweepOutcome> collect_sweep(const SweepPlan& plan) {

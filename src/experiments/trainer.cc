@@ -4,13 +4,13 @@
 
 #include <algorithm>
 #include <chrono>
-#include <csignal>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "core/error.h"
 #include "experiments/plot.h"
 #include "experiments/progress.h"
+#include "experiments/stop_signals.h"
 #include "experiments/trainer_state.h"
 #include "learn/sac.h"
 #include "shaping/relay.h"
@@ -23,28 +23,6 @@ using Clock = std::chrono::steady_clock;
 
 // Sub-streams of the run seed.
 constexpr uint64_t kLoopStream = 0, kSacStream = 1, kEvalStream = 2, kPlainStream = 3;
-
-// Set by SIGINT/SIGTERM; the loop checkpoints and returns at the next step.
-volatile std::sig_atomic_t g_stop = 0;
-void request_stop(int) { g_stop = 1; }
-
-// Installs the stop handlers for the lifetime of a training run, then restores the old ones.
-class StopSignals {
- public:
-  StopSignals() {
-    g_stop = 0;
-    old_int_ = std::signal(SIGINT, request_stop);
-    old_term_ = std::signal(SIGTERM, request_stop);
-  }
-  ~StopSignals() {
-    std::signal(SIGINT, old_int_);
-    std::signal(SIGTERM, old_term_);
-  }
-
- private:
-  void (*old_int_)(int);
-  void (*old_term_)(int);
-};
 
 std::vector<std::string> metrics_header(const ShapingHook& hook) {
   std::vector<std::string> h = {"step",   "episode",     "return",     "success",    "success_any",
@@ -97,10 +75,10 @@ class Trainer {
       start_episode();
     }
     resumed_from_ = state_.step;
-    StopSignals signals;
+    StopSignals stop;  // a stop request checkpoints and returns at the next step
     session_start_ = episode_start_ = Clock::now();
-    while (state_.step < config_.train.steps && !g_stop) step();
-    bool interrupted = g_stop != 0;
+    while (state_.step < config_.train.steps && !stop.requested()) step();
+    bool interrupted = stop.requested();
     // checkpoint first: the closing evaluation is a report, so a resumed run must not see it
     checkpoint();
     if (!interrupted && state_.last_eval_step != state_.step) evaluate_now();

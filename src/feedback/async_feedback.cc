@@ -4,6 +4,7 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "core/error.h"
@@ -21,8 +22,10 @@ AsyncFeedback::AsyncFeedback(std::shared_ptr<const Backend> backend, const Feedb
       history_(config.history) {
   LAGEA_CHECK(backend_ != nullptr);
   if (config.concurrency < 1 || config.queue_capacity < 1 || config.submit_timeout_s < 0) {
-    fail("feedback concurrency {} / queue_capacity {} / submit_timeout_s {} (expected >= 1, >= 1, "
-         ">= 0)", config.concurrency, config.queue_capacity, config.submit_timeout_s);
+    fail(
+        "feedback concurrency {} / queue_capacity {} / submit_timeout_s {} (expected >= 1, >= 1, "
+        ">= 0)",
+        config.concurrency, config.queue_capacity, config.submit_timeout_s);
   }
   if (config.worker_nice < 0 || config.worker_nice > 19) {
     fail("feedback worker_nice = {} (expected 0..19)", config.worker_nice);
@@ -44,9 +47,8 @@ AsyncFeedback::~AsyncFeedback() {
 
 bool AsyncFeedback::submit(uint64_t episode, EpisodeRecord record) {
   std::unique_lock lock(mutex_);
-  bool room = changed_.wait_for(lock, Seconds(submit_timeout_s_), [&] {
-    return static_cast<int>(queue_.size()) < capacity_;
-  });
+  bool room = changed_.wait_for(lock, Seconds(submit_timeout_s_),
+                                [&] { return static_cast<int>(queue_.size()) < capacity_; });
   if (!room) {
     ++stats_.dropped;
     return false;
@@ -67,6 +69,14 @@ bool AsyncFeedback::wait_idle(double timeout_s) {
   std::unique_lock lock(mutex_);
   return changed_.wait_for(lock, Seconds(timeout_s),
                            [&] { return queue_.empty() && in_flight_ == 0; });
+}
+
+bool AsyncFeedback::wait_for(uint64_t episode, double timeout_s) {
+  std::unique_lock lock(mutex_);
+  return changed_.wait_for(lock, Seconds(timeout_s), [&] {
+    return std::any_of(done_.begin(), done_.end(),
+                       [&](const Delivery& d) { return d.episode == episode; });
+  });
 }
 
 FeedbackStats AsyncFeedback::stats() const {

@@ -51,6 +51,8 @@ class AsyncFeedback {
   std::vector<Delivery> poll();
   // Waits until every accepted episode was delivered, at most timeout_s; true when idle.
   bool wait_idle(double timeout_s);
+  // Waits until the delivery of `episode` is ready for poll(), at most timeout_s; true if so.
+  bool wait_for(uint64_t episode, double timeout_s);
   FeedbackStats stats() const;
 
  private:

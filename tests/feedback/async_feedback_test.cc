@@ -99,6 +99,23 @@ TEST(AsyncFeedback, SubmitDoesNotWaitForTheReflection) {
   EXPECT_EQ(feedback.poll().size(), 1u);
 }
 
+TEST(AsyncFeedback, WaitForReturnsWhenThatEpisodeIsReady) {
+  auto backend = std::make_shared<FakeBackend>(0.2);
+  AsyncFeedback feedback(backend, config());  // one worker: episode 1 starts after episode 0
+  ASSERT_TRUE(feedback.submit(0, testing::pick_place()));
+  ASSERT_TRUE(feedback.submit(1, testing::pick_place()));
+  EXPECT_FALSE(feedback.wait_for(1, 0.05));  // not ready: the timeout bounds the wait
+  ASSERT_TRUE(feedback.wait_for(0, 5));
+  auto first = feedback.poll();  // episode 1 still has ~0.2 s to go
+  ASSERT_EQ(first.size(), 1u);
+  EXPECT_EQ(first[0].episode, 0u);
+  ASSERT_TRUE(feedback.wait_for(1, 5));
+  auto second = feedback.poll();
+  ASSERT_EQ(second.size(), 1u);
+  EXPECT_EQ(second[0].episode, 1u);
+  EXPECT_FALSE(feedback.wait_for(7, 0.01));  // never submitted
+}
+
 TEST(AsyncFeedback, FullQueueDropsAfterTheTimeoutAndCounts) {
   auto backend = std::make_shared<FakeBackend>(0.4);
   AsyncFeedback feedback(backend, config(1, 1, 0.05));

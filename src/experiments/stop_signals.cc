@@ -1,0 +1,27 @@
+#include "experiments/stop_signals.h"
+
+namespace lagea::experiments {
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+void request_stop(int) { g_stop = 1; }
+
+}  // namespace
+
+StopSignals::StopSignals() {
+  g_stop = 0;
+  struct sigaction stop = {};
+  stop.sa_handler = request_stop;
+  ::sigemptyset(&stop.sa_mask);
+  ::sigaction(SIGINT, &stop, &old_int_);
+  ::sigaction(SIGTERM, &stop, &old_term_);
+}
+
+StopSignals::~StopSignals() {
+  ::sigaction(SIGINT, &old_int_, nullptr);
+  ::sigaction(SIGTERM, &old_term_, nullptr);
+}
+
+bool StopSignals::requested() { return g_stop != 0; }
+
+}  // namespace lagea::experiments
