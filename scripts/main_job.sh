@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job on the built-in defaults (README command 1 runs it after building): a short LaGEA
 # training (method lagea) on reach with a fixed goal, using the weightless built-ins (state critic
-# for the reflections, pixel image encoder, hashed text encoder). About ten minutes on 2 cores.
+# for the reflections, pixel image encoder, hashed text encoder). About five to six minutes on 2 cores.
 # It leaves a run directory runs/reach__lagea__0__<time>/ with feedback.jsonl (one reflection per
 # episode), metrics.csv (shaping statistics per episode), eval.csv, curve.png and summary.json.
 set -euo pipefail
