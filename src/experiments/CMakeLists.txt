@@ -1,4 +1,4 @@
 add_library(lagea_experiments evaluate.cc launch.cc plot.cc progress.cc run_config.cc run_dir.cc
-            shaping_hook.cc stop_signals.cc sweep.cc train_env.cc trainer.cc trainer_state.cc method_hook.cc)
+            shaping_hook.cc side_thread.cc stop_signals.cc sweep.cc train_env.cc trainer.cc trainer_state.cc method_hook.cc)
 target_link_libraries(lagea_experiments PUBLIC lagea_learn lagea_env lagea_shaping lagea_encoders
                       lagea_feedback nlohmann_json::nlohmann_json PRIVATE ${TORCH_LIBRARIES})

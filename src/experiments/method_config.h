@@ -13,6 +13,7 @@ struct MethodHookConfig {
   int vlm_frame_size = 256;        // side of the frames a VLM backend is sent (reference)
   double drain_timeout_s = 120.0;  // longest wait for a pending reflection
   int feedback_lag = 1;            // episodes between an episode's end and its feedback's use
+  bool overlap_heads = true;       // train the heads on a second thread while SAC updates
 
   template <class V>
   void visit(V& v) {
@@ -24,6 +25,9 @@ struct MethodHookConfig {
     v("feedback_lag", feedback_lag,
       "an episode's reflection enters its rows when the episode this many later ends (waiting "
       "for a late VLM): a fixed point keeps runs reproducible; 1 leaves the VLM an episode");
+    v("overlap_heads", overlap_heads,
+      "train the projection heads on a second thread while SAC updates: the same numbers, on "
+      "the core the simulator leaves idle during updates");
   }
 };
 

@@ -16,9 +16,11 @@
 #include "core/error.h"
 #include "encoders/embedding_cache.h"
 #include "env/goal_image.h"
+#include "experiments/side_thread.h"
 #include "feedback/async_feedback.h"
 #include "feedback/env_record.h"
 #include "feedback/feedback_log.h"
+#include "learn/sac.h"
 #include "shaping/method.h"
 
 namespace lagea::experiments {
@@ -83,7 +85,8 @@ class MethodHook final : public ShapingHook {
         log_path_(run_dir / "feedback.jsonl"),
         image_(encoders::make_image_encoder(c.image_encoder)),
         text_(encoders::make_text_encoder(c.text_encoder)),
-        text_cache_(text_.get(), nullptr) {
+        text_cache_(text_.get(), nullptr),
+        torch_threads_(c.train.threads) {
     if (config_.feedback_lag < 0) {
       fail("config key 'hook.feedback_lag': {} must be >= 0", config_.feedback_lag);
     }
@@ -130,6 +133,7 @@ class MethodHook final : public ShapingHook {
   }
 
   void on_episode_end(const EpisodeRows& rows, learn::ReplayBuffer& buffer) override {
+    join_side();
     auto steps = static_cast<int64_t>(episode_success_.size());
     LAGEA_CHECK(steps == rows.length);
     shaping::Episode episode{
@@ -165,14 +169,37 @@ class MethodHook final : public ShapingHook {
 
   void reward(const learn::Batch& batch, int64_t step, std::span<float> reward,
               std::span<double> stats) override {
-    shaping::UpdateResult r = method_->update(shaping_batch(batch), step);
+    join_side();
+    shaping::UpdateResult r = method_->begin_update(shaping_batch(batch), step);
     at::Tensor out = r.reward.contiguous().to(torch::kFloat);
     LAGEA_CHECK(out.numel() == static_cast<int64_t>(reward.size()));
     std::copy(out.data_ptr<float>(), out.data_ptr<float>() + out.numel(), reward.begin());
     fill_stats(r.stats, stats);
+    if (!r.train) return;
+    if (!config_.overlap_heads) {
+      shaping::Stats trained;
+      r.train(trained);
+      fill_stats(trained, stats);
+      return;
+    }
+    if (!side_) {
+      side_ = std::make_unique<SideThread>([n = torch_threads_] { learn::set_torch_threads(n); });
+    }
+    side_->run([this, train = std::move(r.train)] {
+      side_stats_.clear();
+      train(side_stats_);
+    });
+    side_running_ = true;
+  }
+
+  void after_update(std::span<double> stats) override {
+    if (!side_running_) return;
+    join_side();
+    fill_stats(side_stats_, stats);
   }
 
   void save(learn::ArchiveWriter& out) const override {
+    LAGEA_CHECK(!side_running_);  // the trainer saves between updates
     fs::path scratch = scratch_path(this);
     method_->save(scratch.string());
     if (fs::exists(scratch)) {
@@ -356,6 +383,13 @@ class MethodHook final : public ShapingHook {
     return b;
   }
 
+  // The side thread's head training ends before anything else touches the method.
+  void join_side() {
+    if (!side_running_) return;
+    side_running_ = false;
+    side_->wait();
+  }
+
   // A statistic missing from this update keeps its last value (NaN if never reported).
   void fill_stats(const std::map<std::string, double>& reported, std::span<double> stats) {
     if (last_stats_.empty()) last_stats_.assign(kShapingStats.size(), NAN);
@@ -391,6 +425,10 @@ class MethodHook final : public ShapingHook {
   std::unique_ptr<encoders::TextEncoder> text_;
   encoders::EmbeddingCache text_cache_;  // instruction and repeated reflection texts
   std::unique_ptr<shaping::Method> method_;
+  int torch_threads_;                 // train.threads, for the side thread too
+  std::unique_ptr<SideThread> side_;  // head training during the SAC update (overlap_heads)
+  shaping::Stats side_stats_;         // what the side thread's training reported
+  bool side_running_ = false;         // between reward() and after_update()
   std::string instruction_;
   std::optional<feedback::EpisodeRecorder> recorder_template_, recorder_;
   std::vector<float> last_frame_;             // (Di) latest frame: the next step's before-frame

@@ -58,9 +58,13 @@ class ShapingHook {
   virtual void on_episode_end(const EpisodeRows& /*episode*/, learn::ReplayBuffer& /*buffer*/) {}
   virtual void drain(learn::ReplayBuffer& /*buffer*/) {}
 
-  // Fills `reward` (batch.size) and `stats` (one value per stat_names() entry).
+  // Fills `reward` (batch.size) and `stats` (one value per stat_names() entry). It may leave
+  // work on the batch running (head training), so the batch stays unchanged until
+  // after_update().
   virtual void reward(const learn::Batch& batch, int64_t step, std::span<float> reward,
                       std::span<double> stats) = 0;
+  // After the agent's update: waits for what reward() left running and adds its statistics.
+  virtual void after_update(std::span<double> /*stats*/) {}
 
   // Relay RL (relay, furl, furl-no-goal): who acts at each step of the episode, begun by
   // on_reset; nullptr when a single agent acts.

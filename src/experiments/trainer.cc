@@ -135,8 +135,15 @@ class Trainer {
     for (int u = 0; u < config_.train.updates_per_step; ++u) {
       buffer_.sample(rng_, batch_);
       hook_->reward(batch_, state_.step, reward_, stats_);
-      learn::SacStats s = sac_.update(batch_, reward_);
-      if (plain_) plain_->update(batch_, batch_.reward);  // the plain agent: sparse reward
+      learn::SacStats s;
+      try {
+        s = sac_.update(batch_, reward_);
+        if (plain_) plain_->update(batch_, batch_.reward);  // the plain agent: sparse reward
+      } catch (...) {
+        hook_->after_update(stats_);  // the hook's work on batch_ ends before batch_ can
+        throw;
+      }
+      hook_->after_update(stats_);
       auto& sum = state_.episode_losses;
       sum[0] += s.critic_loss, sum[1] += s.actor_loss, sum[2] += s.alpha_loss;
       sum[3] += s.alpha, sum[4] += s.q_mean, sum[5] += s.entropy;

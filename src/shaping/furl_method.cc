@@ -24,22 +24,22 @@ class Furl : public MethodBase {
     return MethodBase::on_episode_end(episode);
   }
 
-  UpdateResult update(const Batch& batch, int64_t) override {
+  UpdateResult begin_update(const Batch& batch, int64_t) override {
     check_batch(batch, false);
-    std::optional<double> loss;
     const bool train = train_heads_now();
     // one forward pass for the ranking update and the reward (the heads before this Adam step)
     std::optional<torch::NoGradGuard> no_grad;
     if (!train) no_grad.emplace();
     at::Tensor z_y = heads_.text(instruction_), z = heads_.image(batch.frame_emb_after);
-    if (train) {
-      at::Tensor l = ranker_.loss(heads_, z_y, z, batch.frame_emb_after, goal_);
-      heads_.step(l);
-      loss = l.item<double>();
-    }
     UpdateResult out = fuzzy_reward(batch, z.detach().matmul(z_y.detach()));
-    if (loss) out.stats["shaping/loss_ranking"] = *loss;
     out.stats["shaping/positives"] = static_cast<double>(ranker_.positives());
+    if (train) {
+      out.train = [this, z_y, z, frames = batch.frame_emb_after](Stats& stats) {
+        at::Tensor loss = ranker_.loss(heads_, z_y, z, frames, goal_);
+        heads_.step(loss);
+        stats["shaping/loss_ranking"] = loss.item<double>();
+      };
+    }
     return out;
   }
 

@@ -14,8 +14,6 @@
 namespace lagea::shaping {
 namespace {
 
-using Stats = std::map<std::string, double>;
-
 double mean_where(const at::Tensor& x, const at::Tensor& mask) {
   return x.masked_select(mask).mean().item<double>();
 }
@@ -41,19 +39,27 @@ class Lagea : public MethodBase {
     return episode_key_frames(s, config_.key_frames, key_rng_, episode.vlm_key_frames);
   }
 
-  UpdateResult update(const Batch& batch, int64_t step) override {
+  UpdateResult begin_update(const Batch& batch, int64_t step) override {
     check_batch(batch, true);
     at::Tensor has_fb = batch.has_feedback.defined() ? batch.has_feedback.to(torch::kFloat)
                                                      : torch::ones_like(batch.r_task);
-    Stats stats;
     const bool train = train_heads_now();
     ShapedInputs in = project(batch, has_fb, train);
-    if (train) train_heads(batch, in, step, stats);
-    torch::NoGradGuard no_grad;
-    for (auto* z : {&in.z_before, &in.z_after, &in.z_f, &in.z_y, &in.z_g}) *z = z->detach();
-    ShapedReward r = shaped_reward(in, success_ema_, config_.reward, config_.rho);
-    add_reward_stats(r, in, batch, has_fb, stats);
-    return {r.reward, stats};
+    UpdateResult out;
+    {
+      torch::NoGradGuard no_grad;
+      ShapedInputs seen = in;
+      for (auto* z : {&seen.z_before, &seen.z_after, &seen.z_f, &seen.z_y, &seen.z_g}) {
+        *z = z->detach();
+      }
+      ShapedReward r = shaped_reward(seen, success_ema_, config_.reward, config_.rho);
+      add_reward_stats(r, seen, batch, has_fb, out.stats);
+      out.reward = r.reward;
+    }
+    if (train) {
+      out.train = [this, batch, in, step](Stats& stats) { train_heads(batch, in, step, stats); };
+    }
+    return out;
   }
 
  private:

@@ -4,6 +4,7 @@
 #include <torch/torch.h>
 
 #include <algorithm>
+#include <utility>
 
 #include "core/error.h"
 #include "shaping/method_base.h"
@@ -118,7 +119,7 @@ class Sac : public MethodBase {
   Sac(const ShapingConfig& c, const Dims& d, uint64_t seed)
       : MethodBase("sac", c, d, seed, false) {}
   bool needs_frames() const override { return false; }
-  UpdateResult update(const Batch& batch, int64_t) override {
+  UpdateResult begin_update(const Batch& batch, int64_t) override {
     check_batch(batch, false);
     return {batch.r_task.detach().clone(),
             {{"shaping/reward_mean", batch.r_task.mean().item<double>()}}};
@@ -135,7 +136,7 @@ class Liv : public MethodBase {
            d.text);
     }
   }
-  UpdateResult update(const Batch& batch, int64_t) override {
+  UpdateResult begin_update(const Batch& batch, int64_t) override {
     check_batch(batch, false);
     torch::NoGradGuard no_grad;
     at::Tensor score =
@@ -150,7 +151,7 @@ class LivProj : public MethodBase {
   LivProj(const ShapingConfig& c, const Dims& d, uint64_t seed)
       : MethodBase("liv-proj", c, d, seed, false),
         heads_(d, c.heads, Rng::derive(seed, kHeadStream).next_u64()) {}
-  UpdateResult update(const Batch& batch, int64_t) override {
+  UpdateResult begin_update(const Batch& batch, int64_t) override {
     check_batch(batch, false);
     torch::NoGradGuard no_grad;
     at::Tensor score = heads_.image(batch.frame_emb_after).matmul(heads_.text(instruction_));
@@ -162,6 +163,12 @@ class LivProj : public MethodBase {
 };
 
 }  // namespace
+
+UpdateResult Method::update(const Batch& batch, int64_t step) {
+  UpdateResult result = begin_update(batch, step);
+  if (result.train) std::exchange(result.train, {})(result.stats);
+  return result;
+}
 
 const std::vector<std::string>& method_names() {
   static const std::vector<std::string> names = {"sac",  "liv",          "liv-proj", "relay",

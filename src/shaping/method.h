@@ -6,6 +6,7 @@
 
 #include <ATen/core/Tensor.h>
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -36,9 +37,15 @@ struct Episode {
   std::vector<int> vlm_key_frames;  // step indices the VLM cited (key_frames.mode = vlm)
 };
 
+using Stats = std::map<std::string, double>;  // "shaping/..." scalars for the metrics log
+
 struct UpdateResult {
-  at::Tensor reward;                    // (B) reward for the critic
-  std::map<std::string, double> stats;  // "shaping/..." scalars for the metrics log
+  at::Tensor reward;  // (B) reward for the critic
+  Stats stats;
+  // This update's head training, still to run (empty when there is none); it adds its own
+  // statistics. The reward above never depends on it, so a caller may run it while the agent
+  // updates. It reads the batch, which must stay unchanged until it has run.
+  std::function<void(Stats&)> train;
 };
 
 class Method {
@@ -51,8 +58,10 @@ class Method {
   // Bookkeeping at episode end (success EMA, stores, relay); returns the per-step weights the
   // loop stores with the episode's transitions (all 1 for methods without key frames).
   virtual KeyFrames on_episode_end(const Episode& episode) = 0;
-  // Trains the method's heads on the batch (if any) and returns the reward for it.
-  virtual UpdateResult update(const Batch& batch, int64_t step) = 0;
+  // The reward for the batch, with the head training on it left in UpdateResult::train.
+  virtual UpdateResult begin_update(const Batch& batch, int64_t step) = 0;
+  // begin_update, then its training: the whole update, in order.
+  UpdateResult update(const Batch& batch, int64_t step);
 
   // Sparse reward of one step: +1/-1 for lagea (paper), success - 1 for the others (FuRL).
   virtual float task_reward(bool success) const { return success ? 0.0f : -1.0f; }

@@ -263,6 +263,7 @@ TEST(MethodHook, RewardIsFiniteAndStatsAreNamed) {
   std::vector<float> reward(32);
   std::vector<double> stats(d.hook().stat_names().size());
   d.hook().reward(batch, 1000, reward, stats);
+  d.hook().after_update(stats);  // the head training's own statistics
   for (float r : reward) EXPECT_TRUE(std::isfinite(r));
   auto names = d.hook().stat_names();
   for (const char* name : {"r_goal", "r_fb", "alpha_fb", "rho", "progress", "loss_bce", "loss_nce",
@@ -290,7 +291,9 @@ TEST(MethodHook, ResumedHookContinuesTheEpisode) {
   std::vector<float> ra(32), rb(32);
   std::vector<double> sa(a.hook().stat_names().size()), sb(sa.size());
   a.hook().reward(batch, 1000, ra, sa);
+  a.hook().after_update(sa);
   b.hook().reward(batch, 1000, rb, sb);
+  b.hook().after_update(sb);
   EXPECT_EQ(ra, rb);
 }
 
@@ -311,8 +314,10 @@ TEST(MethodHook, SymmetricLossTrainsFromItsStartStepAfterASuccess) {
   std::vector<double> stats(names.size());
   d.buffer().sample(rng, batch);
   d.hook().reward(batch, 1999, reward, stats);
+  d.hook().after_update(stats);
   EXPECT_TRUE(std::isnan(stats[sym]));
   d.hook().reward(batch, 2000, reward, stats);
+  d.hook().after_update(stats);
   EXPECT_TRUE(std::isfinite(stats[sym]));
   EXPECT_GT(stats[sym], 0.0);
 }
@@ -388,34 +393,40 @@ TEST_P(EveryMethod, TrainsThreeEpisodesWithFiniteLosses) {
   for (double l : run.column("loss_bce")) EXPECT_TRUE(std::isfinite(l));  // heads train
 }
 
+// A tiny-config run of `method` in `dir` to `steps` (continuing it when `resume`).
+TrainResult train_tiny(const std::string& method, const fs::path& dir, int64_t steps, bool resume,
+                       bool overlap_heads = true) {
+  TrainOptions o;
+  o.config = tiny_config(method);
+  o.config.train.steps = steps;
+  o.config.hook.overlap_heads = overlap_heads;
+  o.run_dir = dir;
+  o.resume = resume;
+  o.out = nullptr;
+  o.make_hook = [dir](const RunConfig& config) { return make_hook(config, dir); };
+  return train(std::move(o));
+}
+
+// The SAC agent of a run's latest checkpoint, as one vector.
+std::vector<float> agent_parameters(const fs::path& dir) {
+  RunConfig c = tiny_config("sac");
+  learn::Sac sac(c.sac, env::Environment::kObsDim, env::Environment::kActionDim, 0);
+  sac.restore(learn::ArchiveReader(RunDir{dir}.latest_checkpoint().string()), "agent.");
+  return sac.parameters();
+}
+
 // Straight to 1300 steps vs stopped at 750 (mid-episode, after heads, stores and relay have
 // state) and resumed: the same metrics, reflections and agent, for the shaping methods too.
 class ResumeExactly : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ResumeExactly, SplitRunMatchesTheStraightOne) {
-  auto train_to = [&](const fs::path& dir, int64_t steps, bool resume) {
-    TrainOptions o;
-    o.config = tiny_config(GetParam());
-    o.config.train.steps = steps;
-    o.run_dir = dir;
-    o.resume = resume;
-    o.out = nullptr;
-    o.make_hook = [dir](const RunConfig& config) { return make_hook(config, dir); };
-    return train(std::move(o));
-  };
   fs::path straight = test_dir("straight"), split = test_dir("split");
-  train_to(straight, 1300, false);
-  train_to(split, 750, false);
-  EXPECT_EQ(train_to(split, 1300, true).resumed_from, 750);
+  train_tiny(GetParam(), straight, 1300, false);
+  train_tiny(GetParam(), split, 750, false);
+  EXPECT_EQ(train_tiny(GetParam(), split, 1300, true).resumed_from, 750);
   EXPECT_EQ(deterministic_columns(RunDir{straight}.metrics()),
             deterministic_columns(RunDir{split}.metrics()));
-  auto agent = [](const fs::path& dir) {
-    RunConfig c = tiny_config("sac");
-    learn::Sac sac(c.sac, env::Environment::kObsDim, env::Environment::kActionDim, 0);
-    sac.restore(learn::ArchiveReader(RunDir{dir}.latest_checkpoint().string()), "agent.");
-    return sac.parameters();
-  };
-  EXPECT_EQ(agent(straight), agent(split));
+  EXPECT_EQ(agent_parameters(straight), agent_parameters(split));
   if (GetParam() == "lagea") {
     auto texts = [](const fs::path& dir) {
       std::vector<std::string> out;
@@ -429,6 +440,24 @@ TEST_P(ResumeExactly, SplitRunMatchesTheStraightOne) {
   }
 }
 
+// hook.overlap_heads trains the heads on a second thread during the SAC update: the run must
+// be the one the sequential order gives, number for number.
+class OverlappedHeads : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(OverlappedHeads, RunMatchesTheSequentialOne) {
+  fs::path overlapped = test_dir("overlapped"), sequential = test_dir("sequential");
+  train_tiny(GetParam(), overlapped, 1300, false, true);
+  train_tiny(GetParam(), sequential, 1300, false, false);
+  EXPECT_EQ(deterministic_columns(RunDir{overlapped}.metrics()),
+            deterministic_columns(RunDir{sequential}.metrics()));
+  EXPECT_EQ(agent_parameters(overlapped), agent_parameters(sequential));
+  // the heads did train (their loss reaches the log through the side thread)
+  CsvTable t = read_csv(RunDir{overlapped}.metrics());
+  auto column = std::ranges::find(t.header, GetParam() == "furl" ? "loss_ranking" : "loss_bce");
+  ASSERT_NE(column, t.header.end());
+  EXPECT_TRUE(std::isfinite(t.rows.back()[column - t.header.begin()]));
+}
+
 // gtest names allow no '-': furl-no-goal -> furl_no_goal
 std::string method_test_name(const ::testing::TestParamInfo<std::string>& info) {
   std::string n = info.param;
@@ -437,6 +466,8 @@ std::string method_test_name(const ::testing::TestParamInfo<std::string>& info) 
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, ResumeExactly, ::testing::Values("relay", "furl", "lagea"),
+                         method_test_name);
+INSTANTIATE_TEST_SUITE_P(Methods, OverlappedHeads, ::testing::Values("furl", "lagea"),
                          method_test_name);
 
 INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod,

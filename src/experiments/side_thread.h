@@ -1,0 +1,37 @@
+// One long-lived worker thread for a job that overlaps the caller's own work: the shaping hook
+// trains the projection heads on it while the trainer updates SAC on the other core.
+#pragma once
+
+#include <condition_variable>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <thread>
+
+namespace lagea::experiments {
+
+class SideThread {
+ public:
+  // `init` runs first on the new thread (per-thread settings such as libtorch's thread count).
+  explicit SideThread(std::function<void()> init);
+  ~SideThread();  // waits for the running job
+  SideThread(const SideThread&) = delete;
+  SideThread& operator=(const SideThread&) = delete;
+
+  // Starts `job`; a job still running is waited for first.
+  void run(std::function<void()> job);
+  // Blocks until the job is done; rethrows what it threw.
+  void wait();
+
+ private:
+  void loop(const std::function<void()>& init);
+
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::function<void()> job_;
+  bool busy_ = false, stopping_ = false;
+  std::exception_ptr error_;
+  std::thread thread_;
+};
+
+}  // namespace lagea::experiments
