@@ -23,6 +23,7 @@ struct TrainConfig {
   int64_t warmup = 10'000;     // uniform random actions before the first update (reference)
   int updates_per_step = 1;    // gradient updates per env step after warm-up (reference)
   int threads = 1;             // libtorch threads: 1 leaves the other core to the simulator
+  bool overlap_plain = true;   // relay RL: the plain agent updates beside the main one
   int64_t checkpoint_every = 50'000;  // env steps between checkpoints (plus one at the end)
 
   template <class V>
@@ -32,6 +33,9 @@ struct TrainConfig {
     v("warmup", warmup, "uniform random actions before the first update (reference: 10k)");
     v("updates_per_step", updates_per_step, "gradient updates per env step after warm-up (reference)");
     v("threads", threads, "libtorch threads; 1 leaves the other core to the simulator");
+    v("overlap_plain", overlap_plain,
+      "relay RL: update the plain agent on a second thread while the main agent updates (the "
+      "same numbers, on the core the simulator leaves idle during updates)");
     v("checkpoint_every", checkpoint_every, "env steps between checkpoints, plus one at the end");
   }
 };

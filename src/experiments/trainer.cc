@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "experiments/plot.h"
 #include "experiments/progress.h"
+#include "experiments/side_thread.h"
 #include "experiments/stop_signals.h"
 #include "experiments/trainer_state.h"
 #include "learn/sac.h"
@@ -61,6 +62,10 @@ class Trainer {
     if (hook_->relay() != nullptr) {
       plain_.emplace(config_.sac, layout_.obs_dim, layout_.action_dim,
                      Rng::derive(seed_, kPlainStream).next_u64());
+      if (config_.train.overlap_plain) {
+        plain_side_ = std::make_unique<SideThread>(
+            [n = config_.train.threads] { learn::set_torch_threads(n); });
+      }
     }
   }
 
@@ -137,8 +142,7 @@ class Trainer {
       hook_->reward(batch_, state_.step, reward_, stats_);
       learn::SacStats s;
       try {
-        s = sac_.update(batch_, reward_);
-        if (plain_) plain_->update(batch_, batch_.reward);  // the plain agent: sparse reward
+        s = update_agents();
       } catch (...) {
         hook_->after_update(stats_);  // the hook's work on batch_ ends before batch_ can
         throw;
@@ -150,6 +154,29 @@ class Trainer {
       for (size_t i = 0; i < stats_.size(); ++i) state_.episode_stats[i] += stats_[i];
       ++state_.episode_updates;
     }
+  }
+
+  // The main agent on this thread; the relay's plain agent (sparse reward) beside it on
+  // plain_side_ (train.overlap_plain), or after it.
+  learn::SacStats update_agents() {
+    if (!plain_side_) {
+      learn::SacStats s = sac_.update(batch_, reward_);
+      if (plain_) plain_->update(batch_, batch_.reward);
+      return s;
+    }
+    plain_side_->run([this] { plain_->update(batch_, batch_.reward); });
+    learn::SacStats s;
+    try {
+      s = sac_.update(batch_, reward_);
+    } catch (...) {
+      try {
+        plain_side_->wait();
+      } catch (...) {  // the main agent's error is the one to report
+      }
+      throw;
+    }
+    plain_side_->wait();
+    return s;
   }
 
   void end_episode(bool success_final) {
@@ -279,7 +306,8 @@ class Trainer {
   std::vector<float> obs_;                         // (obs_dim) current observation
   std::vector<float> episode_actions_;             // (episode_step x action_dim), for resume replay
   learn::Sac sac_;
-  std::optional<learn::Sac> plain_;  // relay RL's plain agent (relay, furl*), else empty
+  std::optional<learn::Sac> plain_;         // relay RL's plain agent (relay, furl*), else empty
+  std::unique_ptr<SideThread> plain_side_;  // where plain_ updates (train.overlap_plain)
   Rng rng_;
   TrainerState state_;
   std::unique_ptr<CsvLog> metrics_, eval_log_;

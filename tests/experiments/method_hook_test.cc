@@ -394,12 +394,14 @@ TEST_P(EveryMethod, TrainsThreeEpisodesWithFiniteLosses) {
 }
 
 // A tiny-config run of `method` in `dir` to `steps` (continuing it when `resume`).
+// `overlap` sets both second-thread switches (hook.overlap_heads, train.overlap_plain).
 TrainResult train_tiny(const std::string& method, const fs::path& dir, int64_t steps, bool resume,
-                       bool overlap_heads = true) {
+                       bool overlap = true) {
   TrainOptions o;
   o.config = tiny_config(method);
   o.config.train.steps = steps;
-  o.config.hook.overlap_heads = overlap_heads;
+  o.config.hook.overlap_heads = overlap;
+  o.config.train.overlap_plain = overlap;
   o.run_dir = dir;
   o.resume = resume;
   o.out = nullptr;
@@ -407,11 +409,12 @@ TrainResult train_tiny(const std::string& method, const fs::path& dir, int64_t s
   return train(std::move(o));
 }
 
-// The SAC agent of a run's latest checkpoint, as one vector.
-std::vector<float> agent_parameters(const fs::path& dir) {
+// A SAC agent of a run's latest checkpoint ("agent." the main one, "plain." relay RL's), as one
+// vector.
+std::vector<float> agent_parameters(const fs::path& dir, const std::string& prefix = "agent.") {
   RunConfig c = tiny_config("sac");
   learn::Sac sac(c.sac, env::Environment::kObsDim, env::Environment::kActionDim, 0);
-  sac.restore(learn::ArchiveReader(RunDir{dir}.latest_checkpoint().string()), "agent.");
+  sac.restore(learn::ArchiveReader(RunDir{dir}.latest_checkpoint().string()), prefix);
   return sac.parameters();
 }
 
@@ -440,17 +443,23 @@ TEST_P(ResumeExactly, SplitRunMatchesTheStraightOne) {
   }
 }
 
-// hook.overlap_heads trains the heads on a second thread during the SAC update: the run must
-// be the one the sequential order gives, number for number.
-class OverlappedHeads : public ::testing::TestWithParam<std::string> {};
+// hook.overlap_heads trains the heads, and train.overlap_plain the relay's plain agent, on a
+// second thread during the SAC update: the run must be the one the sequential order gives,
+// number for number.
+class Overlapped : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(OverlappedHeads, RunMatchesTheSequentialOne) {
+TEST_P(Overlapped, RunMatchesTheSequentialOne) {
   fs::path overlapped = test_dir("overlapped"), sequential = test_dir("sequential");
   train_tiny(GetParam(), overlapped, 1300, false, true);
   train_tiny(GetParam(), sequential, 1300, false, false);
   EXPECT_EQ(deterministic_columns(RunDir{overlapped}.metrics()),
             deterministic_columns(RunDir{sequential}.metrics()));
   EXPECT_EQ(agent_parameters(overlapped), agent_parameters(sequential));
+  if (GetParam() != "lagea") {
+    EXPECT_EQ(agent_parameters(overlapped, "plain."), agent_parameters(sequential, "plain."));
+    EXPECT_NE(agent_parameters(overlapped, "plain."), agent_parameters(overlapped));
+  }
+  if (GetParam() == "relay") return;  // no heads
   // the heads did train (their loss reaches the log through the side thread)
   CsvTable t = read_csv(RunDir{overlapped}.metrics());
   auto column = std::ranges::find(t.header, GetParam() == "furl" ? "loss_ranking" : "loss_bce");
@@ -467,7 +476,7 @@ std::string method_test_name(const ::testing::TestParamInfo<std::string>& info) 
 
 INSTANTIATE_TEST_SUITE_P(Methods, ResumeExactly, ::testing::Values("relay", "furl", "lagea"),
                          method_test_name);
-INSTANTIATE_TEST_SUITE_P(Methods, OverlappedHeads, ::testing::Values("furl", "lagea"),
+INSTANTIATE_TEST_SUITE_P(Methods, Overlapped, ::testing::Values("relay", "furl", "lagea"),
                          method_test_name);
 
 INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod,
