@@ -170,18 +170,15 @@ class MethodHook final : public ShapingHook {
   void reward(const learn::Batch& batch, int64_t step, std::span<float> reward,
               std::span<double> stats) override {
     join_side();
-    shaping::UpdateResult r = method_->begin_update(shaping_batch(batch), step);
+    // in line: the whole update; overlapped: the reward now, the head training on side_
+    shaping::Batch b = shaping_batch(batch);
+    shaping::UpdateResult r =
+        config_.overlap_heads ? method_->begin_update(b, step) : method_->update(b, step);
     at::Tensor out = r.reward.contiguous().to(torch::kFloat);
     LAGEA_CHECK(out.numel() == static_cast<int64_t>(reward.size()));
     std::copy(out.data_ptr<float>(), out.data_ptr<float>() + out.numel(), reward.begin());
     fill_stats(r.stats, stats);
     if (!r.train) return;
-    if (!config_.overlap_heads) {
-      shaping::Stats trained;
-      r.train(trained);
-      fill_stats(trained, stats);
-      return;
-    }
     if (!side_) {
       side_ = std::make_unique<SideThread>([n = torch_threads_] { learn::set_torch_threads(n); });
     }
