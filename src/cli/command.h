@@ -9,11 +9,6 @@
 
 namespace lagea::cli {
 
-// Options every subcommand shares.
-struct CommonOptions {
-  bool json = false;  // print one JSON object as the last line of output
-};
-
 // A subcommand: name, one-line description, and a function that adds its options to `sub`
 // and returns the action to run once parsing succeeded. The action returns the JSON summary.
 struct Command {

@@ -4,6 +4,7 @@
 #include "core/error.h"
 #include "experiments/run_dir.h"
 #include "experiments/sweep.h"
+#include "shaping/methods.h"
 
 namespace lagea::cli {
 
@@ -12,8 +13,8 @@ Command sweep_command() {
           "learning benchmark: train methods x tasks x seeds and write results.md and results.csv",
           [](CLI::App& sub) {
             auto p = std::make_shared<experiments::SweepPlan>();
-            // the benchmark: the paper's FuRL/LaGEA comparison on five fixed-goal tasks
-            p->methods = {"sac", "furl", "lagea"};
+            // every method of the table on five fixed-goal tasks (the paper's hard MT10 ones)
+            p->methods = shaping::method_names();
             p->tasks = {"drawer-close", "button-press-topdown", "door-open", "drawer-open",
                         "window-open"};
             p->seeds = {1, 2, 3};

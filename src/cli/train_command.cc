@@ -3,6 +3,7 @@
 #include "cli/command.h"
 #include "core/config.h"
 #include "experiments/launch.h"
+#include "shaping/methods.h"
 
 namespace lagea::cli {
 
@@ -12,6 +13,13 @@ namespace {
 std::string config_help() {
   experiments::RunConfig defaults;
   return describe(config_fields(defaults));
+}
+
+// --method's help: the method table, one line each.
+std::string method_help() {
+  std::string text = "reward method (train.method), one of:";
+  for (const auto& m : shaping::method_table()) text += fmt::format("\n  {:13} {}", m.name, m.description);
+  return text;
 }
 
 }  // namespace
@@ -29,7 +37,7 @@ Command train_command() {
             auto o = std::make_shared<Options>();
             auto* task = sub.add_option("--task", o->task, "task name (env.task), e.g. reach");
             auto* variant = sub.add_option("--variant", o->variant, "fixed|random (env.variant)");
-            auto* method = sub.add_option("--method", o->method, "reward method (train.method)");
+            auto* method = sub.add_option("--method", o->method, method_help());
             auto* steps = sub.add_option("--steps", o->steps, "env steps in total (train.steps)");
             auto* seed = sub.add_option("--seed", o->seed, "run seed (env.seed)");
             auto* threads = sub.add_option("--threads", o->threads, "libtorch threads (train.threads)");

@@ -106,8 +106,12 @@ void ConfigFieldCollector::operator()(const char* key, std::string& field, const
 
 void ConfigFieldCollector::choice(const char* key, std::string& field,
                                   std::initializer_list<const char*> choices, const char* doc) {
+  choice(key, field, std::vector<std::string>(choices.begin(), choices.end()), doc);
+}
+
+void ConfigFieldCollector::choice(const char* key, std::string& field,
+                                  std::vector<std::string> allowed, const char* doc) {
   std::string full = prefix_ + key;
-  std::vector<std::string> allowed(choices.begin(), choices.end());
   fields_.push_back({full, "string", doc, allowed,
                      [&field, full, allowed](std::string_view v) {
                        std::string s = unquote(trim(v));

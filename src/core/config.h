@@ -8,7 +8,8 @@
 //   };
 //
 // Supported field types: bool, int, int64_t, double, float, std::string. A string field may be
-// restricted to a set of choices with v.choice(key, field, {"a", "b"}, doc). A nested component
+// restricted to a set of choices with v.choice(key, field, {"a", "b"}, doc) or a registry's
+// names, v.choice(key, field, names(), doc). A nested component
 // is v.section("sac", sac) and its keys read "sac.lr".
 #pragma once
 
@@ -40,6 +41,9 @@ class ConfigFieldCollector {
   void operator()(const char* key, float& field, const char* doc);
   void operator()(const char* key, std::string& field, const char* doc);
   void choice(const char* key, std::string& field, std::initializer_list<const char*> choices,
+              const char* doc);
+  // Choices from a registry (e.g. the method table's names).
+  void choice(const char* key, std::string& field, std::vector<std::string> choices,
               const char* doc);
   template <typename Section>
   void section(const char* key, Section& section) {
@@ -73,10 +77,13 @@ std::string to_toml(const std::vector<ConfigField>& fields);
 // One line per key: "key = default  # doc", for --help and docs.
 std::string describe(const std::vector<ConfigField>& fields);
 
+// Applies every "key=value" or none: on an error `config` is left as it was.
 template <typename Config>
 void apply_overrides(Config& config, const std::vector<std::string>& assignments) {
-  auto fields = config_fields(config);
+  Config changed = config;
+  auto fields = config_fields(changed);
   for (const auto& a : assignments) apply_override(fields, a);
+  config = std::move(changed);
 }
 
 }  // namespace lagea

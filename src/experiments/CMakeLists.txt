@@ -1,4 +1,6 @@
-add_library(lagea_experiments evaluate.cc launch.cc plot.cc progress.cc run_config.cc run_dir.cc
-            shaping_hook.cc side_thread.cc stop_signals.cc sweep.cc train_env.cc trainer.cc trainer_state.cc method_hook.cc)
+add_library(lagea_experiments evaluate.cc feedback_channel.cc frame_encoder.cc launch.cc
+            method_runner.cc plot.cc progress.cc relay_agent.cc run_config.cc run_dir.cc
+            run_logs.cc side_thread.cc stop_signals.cc sweep.cc train_env.cc trainer.cc
+            trainer_state.cc)
 target_link_libraries(lagea_experiments PUBLIC lagea_learn lagea_env lagea_shaping lagea_encoders
                       lagea_feedback nlohmann_json::nlohmann_json PRIVATE ${TORCH_LIBRARIES})

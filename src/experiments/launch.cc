@@ -68,7 +68,7 @@ EvalResult evaluate_run(const EvalArgs& args, std::FILE* out) {
   learn::set_torch_threads(config.train.threads);
   fs::path checkpoint =
       args.checkpoint == "latest" ? dir.latest_checkpoint() : fs::path(args.checkpoint);
-  auto env = make_metaworld_env(config.env);
+  auto env = make_task_env(config.env);
   learn::Sac agent(config.sac, env->obs_dim(), env->action_dim(), 0);
   agent.restore(learn::ArchiveReader(checkpoint.string()), "agent.");
   int episodes = args.episodes.value_or(env->fixed_goal() ? config.eval.episodes_fixed
@@ -79,7 +79,7 @@ EvalResult evaluate_run(const EvalArgs& args, std::FILE* out) {
     gif = std::make_unique<env::GifWriter>(args.video, args.video_size, args.video_size);
   }
   auto record = [&](TrainEnv& e) {
-    if (gif) gif->add(e.environment()->render(args.camera, args.video_size, args.video_size));
+    if (gif) gif->add(e.render(args.camera, args.video_size, args.video_size));
   };
   auto policy = [&agent](std::span<const float> obs, std::span<float> action) {
     agent.act(obs, /*deterministic=*/true, action);

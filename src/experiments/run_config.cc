@@ -3,13 +3,42 @@
 #include "core/config.h"
 #include "core/error.h"
 
+#include <cctype>
+#include <map>
+
 namespace lagea::experiments {
+namespace {
+
+// Keys of earlier versions, so an old config file or script gets a pointer, not a dead end.
+const std::map<std::string, std::string> kRenamedKeys = {
+    {"hook.camera", "frames.camera"},
+    {"hook.frame_size", "frames.size"},
+    {"hook.vlm_frame_size", "delivery.vlm_frame_size"},
+    {"hook.drain_timeout_s", "delivery.drain_timeout_s"},
+    {"hook.feedback_lag", "delivery.lag"},
+    {"hook.overlap_heads", "train.overlap_heads"},
+};
+
+void refuse_renamed_key(const std::string& assignment) {
+  std::string key = assignment.substr(0, assignment.find('='));
+  std::erase_if(key, [](unsigned char ch) { return std::isspace(ch); });
+  if (auto it = kRenamedKeys.find(key); it != kRenamedKeys.end()) {
+    fail("config key '{}' is now '{}'", key, it->second);
+  }
+}
+
+}  // namespace
 
 void configure(RunConfig& config, const std::string& file, const std::vector<std::string>& sets) {
-  auto fields = config_fields(config);
+  RunConfig changed = config;
+  auto fields = config_fields(changed);
   if (!file.empty()) apply_toml_file(fields, file);
-  for (const auto& s : sets) apply_override(fields, s);
-  validate(config);
+  for (const auto& s : sets) {
+    refuse_renamed_key(s);
+    apply_override(fields, s);
+  }
+  validate(changed);
+  config = std::move(changed);
 }
 
 void validate(const RunConfig& c) {
@@ -26,8 +55,17 @@ void validate(const RunConfig& c) {
   positive("replay.capacity", c.replay.capacity);
   positive("sac.hidden", c.sac.hidden);
   positive("sac.batch_size", c.sac.batch_size);
+  positive("frames.size", c.frames.size);
   if (c.train.warmup < 0) fail("config key 'train.warmup': {} must be >= 0", c.train.warmup);
   if (c.env.seed < 0) fail("config key 'env.seed': {} must be >= 0", c.env.seed);
+  c.delivery.validate();
+  // one source of the task reward: the shaping methods define theirs from the success flag
+  if (c.env.reward == "dense" && c.train.method != "sac") {
+    fail(
+        "config key 'env.reward': dense is the oracle baseline of method sac; method '{}' "
+        "shapes the sparse task reward (use env.reward=sparse)",
+        c.train.method);
+  }
 }
 
 std::string to_toml(RunConfig config) { return lagea::to_toml(config_fields(config)); }

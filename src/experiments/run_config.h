@@ -8,27 +8,31 @@
 #include "encoders/image_encoder.h"
 #include "encoders/text_encoder.h"
 #include "env/environment.h"
-#include "experiments/method_config.h"
+#include "experiments/feedback_channel.h"
+#include "experiments/frame_encoder.h"
 #include "feedback/config.h"
 #include "learn/replay_buffer.h"
 #include "learn/sac.h"
 #include "shaping/config.h"
+#include "shaping/methods.h"
 
 namespace lagea::experiments {
 
 // The run seed is env.seed: the fixed variant's configuration and every stream derive from it.
 struct TrainConfig {
-  std::string method = "sac";  // reward method (sac = sparse reward only)
+  std::string method = "sac";  // reward method (shaping/methods.h's table)
   int64_t steps = 1'000'000;   // env steps in total (paper)
   int64_t warmup = 10'000;     // uniform random actions before the first update (reference)
   int updates_per_step = 1;    // gradient updates per env step after warm-up (reference)
   int threads = 1;             // libtorch threads: 1 leaves the other core to the simulator
   bool overlap_plain = true;   // relay RL: the plain agent updates beside the main one
+  bool overlap_heads = true;   // the method's heads train beside the SAC update
   int64_t checkpoint_every = 50'000;  // env steps between checkpoints (plus one at the end)
 
   template <class V>
   void visit(V& v) {
-    v("method", method, "reward method; sac = sparse task reward only");
+    v.choice("method", method, shaping::method_names(),
+             "reward method (`lagea train --help` describes each); sac = sparse task reward only");
     v("steps", steps, "env steps in total (paper: 1M)");
     v("warmup", warmup, "uniform random actions before the first update (reference: 10k)");
     v("updates_per_step", updates_per_step, "gradient updates per env step after warm-up (reference)");
@@ -36,6 +40,9 @@ struct TrainConfig {
     v("overlap_plain", overlap_plain,
       "relay RL: update the plain agent on a second thread while the main agent updates (the "
       "same numbers, on the core the simulator leaves idle during updates)");
+    v("overlap_heads", overlap_heads,
+      "train the method's projection heads on a second thread while SAC updates: the same "
+      "numbers, on the core the simulator leaves idle during updates");
     v("checkpoint_every", checkpoint_every, "env steps between checkpoints, plus one at the end");
   }
 };
@@ -60,7 +67,8 @@ struct RunConfig {
   learn::SacConfig sac;
   learn::ReplayConfig replay;
   // the shaping methods (unused by sac): frames, encoders, feedback and the method's numbers
-  MethodHookConfig hook;
+  FrameConfig frames;
+  DeliveryConfig delivery;
   encoders::ImageEncoderConfig image_encoder;
   encoders::TextEncoderConfig text_encoder;  // instruction and feedback text
   feedback::FeedbackConfig feedback;
@@ -73,7 +81,8 @@ struct RunConfig {
     v.section("env", env);
     v.section("sac", sac);
     v.section("replay", replay);
-    v.section("hook", hook);
+    v.section("frames", frames);
+    v.section("delivery", delivery);
     v.section("image_encoder", image_encoder);
     v.section("text_encoder", text_encoder);
     v.section("feedback", feedback);
@@ -81,9 +90,10 @@ struct RunConfig {
   }
 };
 
-// Applies a TOML file (if `file` is not empty) then each key=value, and checks the values that
-// no single field can check alone. Throws lagea::Error naming the offending key and value.
+// Applies a TOML file (if `file` is not empty) then each key=value, then validate(); all or
+// nothing: on an error `config` is unchanged. Throws lagea::Error naming the key and value.
 void configure(RunConfig& config, const std::string& file, const std::vector<std::string>& sets);
+// Every component's ranges and the combinations no single field can check alone.
 void validate(const RunConfig& config);
 // The effective configuration as TOML (with a one-line reason per key).
 std::string to_toml(RunConfig config);

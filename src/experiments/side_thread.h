@@ -1,4 +1,4 @@
-// One long-lived worker thread for a job that overlaps the caller's own work: the shaping hook
+// One long-lived worker thread for a job that overlaps the caller's own work: the method runner
 // trains the projection heads on it while the trainer updates SAC on the other core.
 #pragma once
 

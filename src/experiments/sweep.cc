@@ -19,7 +19,7 @@
 #include "experiments/run_config.h"
 #include "experiments/run_dir.h"
 #include "experiments/stop_signals.h"
-#include "shaping/method.h"
+#include "shaping/methods.h"
 #include "tasks/registry.h"
 
 extern char** environ;
@@ -40,12 +40,7 @@ void check_plan(const SweepPlan& p) {
   if (p.variant != "fixed" && p.variant != "random") {
     fail("variant '{}' is invalid (expected fixed or random)", p.variant);
   }
-  const auto& known = shaping::method_names();
-  for (const auto& m : p.methods) {
-    if (std::find(known.begin(), known.end(), m) == known.end()) {
-      fail("unknown method '{}' (expected one of: {})", m, fmt::join(known, ", "));
-    }
-  }
+  for (const auto& m : p.methods) shaping::find_method(m);  // throws for an unknown method
   for (const auto& t : p.tasks) tasks::resolve_task_name(t);  // throws for an unknown task
   for (int64_t s : p.seeds) {
     if (s < 0) fail("sweep seed {} must be >= 0", s);

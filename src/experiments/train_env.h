@@ -1,5 +1,8 @@
-// The environment as the training loop needs it. The loop never names a concrete environment, so
-// tests drive it with a toy task and the CLI with Meta-World (env::Environment).
+// The environment as the training loop needs it. The loop never names a concrete environment:
+// tests drive it with toy tasks, the CLI with a task family's env::Environment. Beyond RL
+// (reset/step), the shaping methods need the task's instruction, frames from a camera, the goal
+// image and an episode recorder for reflections; an environment without them says so with a
+// lagea::Error when a method asks.
 #pragma once
 
 #include <cstdint>
@@ -9,6 +12,7 @@
 #include <vector>
 
 #include "env/environment.h"
+#include "feedback/env_record.h"
 #include "render/image.h"
 
 namespace lagea::experiments {
@@ -19,7 +23,7 @@ struct EnvStep {
   bool terminated = false;  // true terminal state: no bootstrap
   bool truncated = false;   // time limit: bootstrap, new episode
   bool success = false;     // the task's success test after this step
-  env::StepInfo info;       // privileged state for feedback (Meta-World only, else default)
+  env::StepInfo info;       // privileged state for feedback (task environments, else default)
 };
 
 class TrainEnv {
@@ -32,12 +36,22 @@ class TrainEnv {
   virtual EnvStep step(std::span<const float> action) = 0;
   // Whether the evaluation protocol treats the task as fixed-goal (one episode suffices).
   virtual bool fixed_goal() const = 0;
-  // The Meta-World environment underneath, for hooks that render or read privileged state;
-  // nullptr for environments that have none.
-  virtual env::Environment* environment() { return nullptr; }
+
+  // For the shaping methods; the defaults throw lagea::Error naming what is missing.
+  virtual std::string instruction() const;
+  virtual std::string default_camera() const;
+  // The current state from `camera`, w x h (after reset or step).
+  virtual render::Image render(const std::string& camera, int width, int height);
+  // The task's goal image from `camera` (its run configuration, rendered as training frames).
+  virtual render::Image goal_image(const std::string& camera, int width, int height) const;
+  // An empty record of this task's episodes for a reflection, frames kept at
+  // feedback::frame_steps(horizon, num_frames).
+  virtual feedback::EpisodeRecorder episode_recorder(int num_frames) const;
+  // The task's scripted expert's action for the current state.
+  virtual std::vector<float> expert_action() const;
 };
 
-// Meta-World through env::Environment.
-std::unique_ptr<TrainEnv> make_metaworld_env(const env::EnvConfig& config);
+// A task of any registered family through env::Environment.
+std::unique_ptr<TrainEnv> make_task_env(const env::EnvConfig& config);
 
 }  // namespace lagea::experiments

@@ -1,20 +1,23 @@
 #include "experiments/trainer.h"
 
-#include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
-#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "core/error.h"
+#include "core/rng_streams.h"
+#include "experiments/feedback_channel.h"
+#include "experiments/frame_encoder.h"
+#include "experiments/method_runner.h"
 #include "experiments/plot.h"
 #include "experiments/progress.h"
-#include "experiments/side_thread.h"
+#include "experiments/relay_agent.h"
+#include "experiments/run_logs.h"
 #include "experiments/stop_signals.h"
 #include "experiments/trainer_state.h"
 #include "learn/sac.h"
-#include "shaping/relay.h"
 
 namespace lagea::experiments {
 namespace {
@@ -22,50 +25,43 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-// Sub-streams of the run seed.
-constexpr uint64_t kLoopStream = 0, kSacStream = 1, kEvalStream = 2, kPlainStream = 3;
-
-std::vector<std::string> metrics_header(const ShapingHook& hook) {
-  std::vector<std::string> h = {"step",   "episode",     "return",     "success",    "success_any",
-                                "length", "critic_loss", "actor_loss", "alpha_loss", "alpha",
-                                "q",      "entropy",     "sps"};
-  for (const auto& name : hook.stat_names()) h.push_back(name);
-  return h;
+std::optional<FrameEncoder> make_frames(const RunConfig& c, const TrainEnv& env) {
+  if (!shaping::find_method(c.train.method).inputs.frames) return std::nullopt;
+  return std::make_optional<FrameEncoder>(c.frames, c.image_encoder, env);
 }
-
-const std::vector<std::string> kEvalHeader = {"step",        "episodes", "success",
-                                              "success_any", "return",   "wall_s"};
 
 class Trainer {
  public:
-  explicit Trainer(TrainOptions& o)
+  Trainer(TrainOptions& o)
       : options_(o),
         config_(o.config),
         dir_{o.run_dir},
-        seed_(static_cast<uint64_t>(config_.env.seed)),
-        hook_(o.make_hook ? o.make_hook(config_) : make_hook(config_, o.run_dir)),
         env_(o.make_env(config_.env)),
-        layout_{env_->obs_dim(), env_->action_dim(), hook_->frame_dim(), hook_->feedback_dim()},
-        buffer_(layout_, config_.replay.capacity),
-        batch_(layout_, config_.sac.batch_size),
+        frames_(make_frames(config_, *env_)),
+        layout_{env_->obs_dim(), env_->action_dim(), frames_ ? frames_->dim() : 0, 0},
+        method_(config_, *env_, frames_ ? &*frames_ : nullptr),
+        buffer_(with_feedback(layout_), config_.replay.capacity),
+        batch_(buffer_.layout(), config_.sac.batch_size),
         reward_(config_.sac.batch_size),
-        stats_(hook_->stat_names().size()),
-        frame_before_(layout_.frame_dim),
-        frame_after_(layout_.frame_dim),
-        action_(layout_.action_dim),
         sac_(config_.sac, layout_.obs_dim, layout_.action_dim,
-             Rng::derive(seed_, kSacStream).next_u64()),
-        rng_(Rng::derive(seed_, kLoopStream)),
+             stream_seed(config_.env.seed, RngStream::kSac)),
+        rng_(stream_rng(config_.env.seed, RngStream::kLoop)),
         progress_(o.out, config_.train.steps) {
+    if (method_.spec().inputs.feedback) feedback_.emplace(channel_options(), *env_, method_.method(),
+                                                          *method_.texts(), env_->instruction());
+    if (shaping::RelaySchedule* schedule = method_.method().relay()) {
+      relay_.emplace(*schedule, config_.sac, layout_.obs_dim, layout_.action_dim,
+                     stream_seed(config_.env.seed, RngStream::kPlainAgent),
+                     config_.train.overlap_plain, config_.train.threads);
+    }
+    stats_.assign(stat_columns().size(), 0.0);
     state_.episode_stats.assign(stats_.size(), 0.0);
-    // relay RL: a plain sparse-reward agent takes turns with the main one (method.md)
-    if (hook_->relay() != nullptr) {
-      plain_.emplace(config_.sac, layout_.obs_dim, layout_.action_dim,
-                     Rng::derive(seed_, kPlainStream).next_u64());
-      if (config_.train.overlap_plain) {
-        plain_side_ = std::make_unique<SideThread>(
-            [n = config_.train.threads] { learn::set_torch_threads(n); });
-      }
+  }
+  // An update that threw may leave the head training running on batch_, a later member.
+  ~Trainer() {
+    try {
+      method_.wait();
+    } catch (...) {  // the error already unwinding is the one to report
     }
   }
 
@@ -75,8 +71,7 @@ class Trainer {
       resume();
     } else {
       write_file_atomic(dir_.config(), to_toml(config_));
-      metrics_ = std::make_unique<CsvLog>(dir_.metrics(), metrics_header(*hook_));
-      eval_log_ = std::make_unique<CsvLog>(dir_.eval(), kEvalHeader);
+      logs_.emplace(dir_, stat_columns());
       start_episode();
     }
     resumed_from_ = state_.step;
@@ -97,37 +92,14 @@ class Trainer {
  private:
   // ------------------------------------------------------------------ one env step
   void step() {
-    bool random = state_.step < config_.train.warmup;
-    if (random) {
-      for (auto& a : action_) a = static_cast<float>(rng_.uniform(-1, 1));
-    } else if (plain_acts()) {
-      plain_->act(obs_, /*deterministic=*/false, action_);
-      double noise = hook_->relay()->noise_std();
-      for (auto& a : action_) a = std::clamp(a + float(rng_.normal(0, noise)), -1.0f, 1.0f);
-    } else {
-      sac_.act(obs_, /*deterministic=*/false, action_);
-    }
-    EnvStep s = env_->step(action_);
-    episode_actions_.insert(episode_actions_.end(), action_.begin(), action_.end());
-    hook_->on_step(*env_, s, frame_before_, frame_after_);
-    int64_t row = buffer_.add({.obs = obs_,
-                               .action = action_,
-                               .reward = s.reward,
-                               .next_obs = s.obs,
-                               .terminated = s.terminated,
-                               .success = s.success,
-                               .episode = state_.episode,
-                               .step = state_.episode_step,
-                               .frame_before = frame_before_,
-                               .frame_after = frame_after_});
-    if (state_.episode_step == 0) state_.episode_first_row = row;
-    state_.episode_return += s.reward;
-    state_.success_any = state_.success_any || s.success;
-    ++state_.episode_step;
-    ++state_.step;
-    if (!random) update();
+    act();                                                 // warm-up, relay's plain agent, SAC
+    EnvStep s = env_->step(action_);                       // physics
+    if (frames_) frames_->step(*env_, s.success);          // render + encode
+    if (feedback_) feedback_->record(*env_, s.info);       // the episode's record
+    store(s);                                              // replay row
+    if (state_.step > config_.train.warmup) update();      // shaping reward, heads, SAC
     if (s.terminated || s.truncated) {
-      end_episode(s.success);
+      end_episode();
     } else {
       obs_ = std::move(s.obs);
     }
@@ -136,63 +108,67 @@ class Trainer {
     progress_.update(state_.step);
   }
 
+  void act() {
+    if (state_.step < config_.train.warmup) {
+      for (auto& a : action_) a = static_cast<float>(rng_.uniform(-1, 1));
+    } else if (relay_ && relay_->acts_at(state_.episode_step)) {
+      relay_->act(obs_, rng_, action_);
+    } else {
+      sac_.act(obs_, /*deterministic=*/false, action_);
+    }
+  }
+
+  void store(const EnvStep& s) {
+    int64_t row = buffer_.add({.obs = obs_,
+                               .action = action_,
+                               .reward = s.reward,
+                               .next_obs = s.obs,
+                               .terminated = s.terminated,
+                               .success = s.success,
+                               .episode = state_.episode,
+                               .step = state_.episode_step,
+                               .frame_before = frames_ ? frames_->before() : std::span<const float>{},
+                               .frame_after = frames_ ? frames_->after() : std::span<const float>{}});
+    if (state_.episode_step == 0) state_.episode_first_row = row;
+    episode_actions_.insert(episode_actions_.end(), action_.begin(), action_.end());
+    state_.episode_return += s.reward;
+    state_.success_any = state_.success_any || s.success;
+    state_.success_final = s.success;
+    ++state_.episode_step;
+    ++state_.step;
+  }
+
   void update() {
+    std::span<double> method_stats = std::span(stats_).first(method_.columns().size());
     for (int u = 0; u < config_.train.updates_per_step; ++u) {
       buffer_.sample(rng_, batch_);
-      hook_->reward(batch_, state_.step, reward_, stats_);
-      learn::SacStats s;
-      try {
-        s = update_agents();
-      } catch (...) {
-        hook_->after_update(stats_);  // the hook's work on batch_ ends before batch_ can
-        throw;
-      }
-      hook_->after_update(stats_);
-      auto& sum = state_.episode_losses;
-      sum[0] += s.critic_loss, sum[1] += s.actor_loss, sum[2] += s.alpha_loss;
-      sum[3] += s.alpha, sum[4] += s.q_mean, sum[5] += s.entropy;
-      for (size_t i = 0; i < stats_.size(); ++i) state_.episode_stats[i] += stats_[i];
-      ++state_.episode_updates;
+      method_.begin(batch_, state_.step, reward_, method_stats);  // reward; heads start training
+      learn::SacStats s = relay_ ? relay_->update(sac_, batch_, reward_)  // + the plain agent
+                                 : sac_.update(batch_, reward_);
+      method_.finish(method_stats);                                // heads done
+      if (feedback_) feedback_->counts(std::span(stats_).subspan(method_stats.size()));
+      add_to_episode(s);
     }
   }
 
-  // The main agent on this thread; the relay's plain agent (sparse reward) beside it on
-  // plain_side_ (train.overlap_plain), or after it.
-  learn::SacStats update_agents() {
-    if (!plain_side_) {
-      learn::SacStats s = sac_.update(batch_, reward_);
-      if (plain_) plain_->update(batch_, batch_.reward);
-      return s;
-    }
-    plain_side_->run([this] { plain_->update(batch_, batch_.reward); });
-    learn::SacStats s;
-    try {
-      s = sac_.update(batch_, reward_);
-    } catch (...) {
-      try {
-        plain_side_->wait();
-      } catch (...) {  // the main agent's error is the one to report
-      }
-      throw;
-    }
-    plain_side_->wait();
-    return s;
+  void add_to_episode(const learn::SacStats& s) {
+    auto& sum = state_.episode_losses;
+    sum[0] += s.critic_loss, sum[1] += s.actor_loss, sum[2] += s.alpha_loss;
+    sum[3] += s.alpha, sum[4] += s.q_mean, sum[5] += s.entropy;
+    for (size_t i = 0; i < stats_.size(); ++i) state_.episode_stats[i] += stats_[i];
+    ++state_.episode_updates;
   }
 
-  void end_episode(bool success_final) {
-    hook_->on_episode_end({state_.episode, state_.episode_first_row, state_.episode_step,
-                           state_.success_any, success_final},
-                          buffer_);
-    double seconds = std::chrono::duration<double>(Clock::now() - episode_start_).count();
-    double n = std::max<int64_t>(state_.episode_updates, 1);
-    std::vector<double> row = {double(state_.step),        double(state_.episode),
-                               state_.episode_return,      double(success_final),
-                               double(state_.success_any), double(state_.episode_step)};
-    for (double sum : state_.episode_losses) row.push_back(state_.episode_updates ? sum / n : NAN);
-    row.push_back(state_.episode_step / std::max(seconds, 1e-9));
-    for (double sum : state_.episode_stats) row.push_back(state_.episode_updates ? sum / n : NAN);
-    metrics_->row(row);
-    progress_.episode(success_final);
+  // ------------------------------------------------------------------ episodes
+  void end_episode() {
+    EpisodeRows rows{state_.episode, state_.episode_first_row, state_.episode_step};
+    if (feedback_) {
+      feedback_->end_episode(rows, frames_->episode(), buffer_);  // key frames + reflection
+    } else if (frames_) {
+      method_.method().on_episode_end(frames_->episode());  // success EMA, stores, relay
+    }
+    logs_->episode(state_, std::chrono::duration<double>(Clock::now() - episode_start_).count());
+    progress_.episode(state_.success_final);
     ++state_.episode;
     start_episode();
   }
@@ -201,13 +177,15 @@ class Trainer {
     state_.episode_seed = rng_.next_u64();
     state_.episode_step = 0;
     state_.episode_return = 0;
-    state_.success_any = false;
+    state_.success_any = state_.success_final = false;
     state_.episode_updates = 0;
     state_.episode_losses.fill(0.0);
     std::fill(state_.episode_stats.begin(), state_.episode_stats.end(), 0.0);
     episode_actions_.clear();
     obs_ = env_->reset(state_.episode_seed).obs;
-    hook_->on_reset(*env_);
+    if (frames_) frames_->reset(*env_);
+    if (feedback_) feedback_->reset();
+    if (relay_) relay_->begin_episode();
     episode_start_ = Clock::now();
   }
 
@@ -220,8 +198,7 @@ class Trainer {
       sac_.act(obs, /*deterministic=*/true, action);
     };
     EvalResult r = evaluate(*eval_env_, policy, episodes, eval_seed(config_.env.seed));
-    eval_log_->row({double(state_.step), double(r.episodes), r.success_final, r.success_any,
-                    r.mean_return, wall_s()});
+    logs_->eval(state_.step, r, wall_s());
     state_.last_eval = r;
     state_.last_eval_step = state_.step;
     state_.best_success = std::max(state_.best_success, r.success_final);
@@ -233,31 +210,33 @@ class Trainer {
 
   // ------------------------------------------------------------------ checkpoints
   void checkpoint() {
-    hook_->drain(buffer_);
-    state_.metrics_bytes = metrics_->bytes();
-    state_.eval_bytes = eval_log_->bytes();
+    if (feedback_) feedback_->drain();
+    logs_->sizes(state_);
     state_.wall_s = wall_s();
     learn::ArchiveWriter out(dir_.latest_checkpoint().string());
     save_trainer_state(out, state_, rng_, obs_, episode_actions_);
     sac_.save(out, "agent.");
-    if (plain_) plain_->save(out, "plain.");
+    if (relay_) relay_->save(out);
     buffer_.save(out);
-    hook_->save(out);
+    if (frames_) frames_->save(out);
+    if (feedback_) feedback_->save(out);
+    method_.save(out);
     out.commit();
   }
 
   void resume() {
     learn::ArchiveReader in(dir_.latest_checkpoint().string());
     std::vector<float> saved_obs;
-    restore_trainer_state(in, state_, rng_, saved_obs, episode_actions_, layout_, stats_.size());
+    restore_trainer_state(in, state_, rng_, saved_obs, episode_actions_, buffer_.layout(),
+                          stats_.size());
     sac_.restore(in, "agent.");
-    if (plain_) plain_->restore(in, "plain.");
+    if (relay_) relay_->restore(in);
     buffer_.restore(in);
-    hook_->restore(in);
+    if (frames_) frames_->restore(in);
+    if (feedback_) feedback_->restore(in);
+    method_.restore(in);
     replay_episode(saved_obs);
-    metrics_ =
-        std::make_unique<CsvLog>(dir_.metrics(), metrics_header(*hook_), state_.metrics_bytes);
-    eval_log_ = std::make_unique<CsvLog>(dir_.eval(), kEvalHeader, state_.eval_bytes);
+    logs_.emplace(dir_, stat_columns(), &state_);
     wall_before_ = state_.wall_s;
   }
 
@@ -276,9 +255,25 @@ class Trainer {
     }
   }
 
-  bool plain_acts() const {
-    const shaping::RelaySchedule* relay = plain_ ? hook_->relay() : nullptr;
-    return relay != nullptr && relay->agent_at(state_.episode_step) == shaping::Agent::kPlain;
+  // ------------------------------------------------------------------ helpers
+  FeedbackChannelOptions channel_options() const {
+    return {config_.delivery, config_.feedback, config_.shaping.key_frames.mode == "vlm",
+            frames_->camera(),  frames_->dim(),   dir_.root / "feedback.jsonl",
+            stream_seed(config_.env.seed, RngStream::kFeedback)};
+  }
+
+  learn::ReplayLayout with_feedback(learn::ReplayLayout layout) const {
+    if (method_.spec().inputs.feedback) layout.feedback_dim = method_.text_dim();
+    return layout;
+  }
+
+  std::vector<std::string> stat_columns() const {
+    std::vector<std::string> columns = method_.columns();
+    if (feedback_) {
+      const auto& fb = FeedbackChannel::columns();
+      columns.insert(columns.end(), fb.begin(), fb.end());
+    }
+    return columns;
   }
 
   double wall_s() const {
@@ -293,24 +288,23 @@ class Trainer {
   TrainOptions& options_;
   RunConfig config_;
   RunDir dir_;
-  uint64_t seed_;
-  std::unique_ptr<ShapingHook> hook_;
   std::unique_ptr<TrainEnv> env_, eval_env_;
+  std::optional<FrameEncoder> frames_;  // methods with frames
   learn::ReplayLayout layout_;
+  MethodRunner method_;
   learn::ReplayBuffer buffer_;
-  learn::Batch batch_;
-  std::vector<float> reward_;                      // (batch) what SAC trains on
-  std::vector<double> stats_;                      // (hook stats) of the last update
-  std::vector<float> frame_before_, frame_after_;  // (frame_dim) filled by the hook
-  std::vector<float> action_;                      // (action_dim)
-  std::vector<float> obs_;                         // (obs_dim) current observation
-  std::vector<float> episode_actions_;             // (episode_step x action_dim), for resume replay
+  learn::Batch batch_;                      // read by the head training until method_.finish()
+  std::vector<float> reward_;               // (batch) what SAC trains on
+  std::vector<double> stats_;               // (method + feedback columns) of the last update
+  std::optional<FeedbackChannel> feedback_;  // methods with feedback
   learn::Sac sac_;
-  std::optional<learn::Sac> plain_;         // relay RL's plain agent (relay, furl*), else empty
-  std::unique_ptr<SideThread> plain_side_;  // where plain_ updates (train.overlap_plain)
+  std::optional<RelayAgent> relay_;  // relay RL (relay, furl*)
+  std::vector<float> action_ = std::vector<float>(layout_.action_dim);  // (action_dim)
+  std::vector<float> obs_;                   // (obs_dim) current observation
+  std::vector<float> episode_actions_;       // (episode_step x action_dim), for resume replay
   Rng rng_;
   TrainerState state_;
-  std::unique_ptr<CsvLog> metrics_, eval_log_;
+  std::optional<RunLogs> logs_;
   Progress progress_;
   Clock::time_point session_start_, episode_start_;
   double wall_before_ = 0;  // wall time of earlier sessions of this run
@@ -319,9 +313,7 @@ class Trainer {
 
 }  // namespace
 
-uint64_t eval_seed(int64_t run_seed) {
-  return Rng::derive(static_cast<uint64_t>(run_seed), kEvalStream).next_u64();
-}
+uint64_t eval_seed(int64_t run_seed) { return stream_seed(run_seed, RngStream::kEval); }
 
 TrainResult train(TrainOptions options) {
   validate(options.config);

@@ -1,5 +1,7 @@
-// The training loop every method shares: warm-up, one SAC update per env step with the reward
-// the shaping hook decides, evaluation, logs, checkpoints, resume, and SIGINT/SIGTERM handling.
+// The training loop every method shares (docs/architecture.md shows one step): act, env step,
+// render + encode, replay row, then per update the method's reward and head training beside the
+// SAC update; episode ends feed the method and the reflections; evaluation, logs, checkpoints,
+// resume, and SIGINT/SIGTERM handling.
 #pragma once
 
 #include <cstdint>
@@ -12,20 +14,17 @@
 #include "experiments/evaluate.h"
 #include "experiments/run_config.h"
 #include "experiments/run_dir.h"
-#include "experiments/shaping_hook.h"
 #include "experiments/train_env.h"
 
 namespace lagea::experiments {
 
 using EnvFactory = std::function<std::unique_ptr<TrainEnv>(const env::EnvConfig&)>;
-using HookFactory = std::function<std::unique_ptr<ShapingHook>(const RunConfig&)>;
 
 struct TrainOptions {
   RunConfig config;
   std::filesystem::path run_dir;
   bool resume = false;  // continue from run_dir/checkpoints/latest.ckpt
-  EnvFactory make_env = make_metaworld_env;
-  HookFactory make_hook;    // empty: experiments::make_hook(config, run_dir)
+  EnvFactory make_env = make_task_env;
   std::FILE* out = stdout;  // progress; a TTY gets one updating line, else one line per eval
 };
 

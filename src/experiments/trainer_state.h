@@ -1,5 +1,5 @@
 // The training loop's counters and the parts of its state a checkpoint needs besides the agent,
-// the replay buffer and the hook: each field is listed once in visit(), which both saves and
+// the replay buffer and the pipeline's stages: each field is listed once in visit(), which both saves and
 // restores it as a named checkpoint record.
 #pragma once
 
@@ -22,9 +22,10 @@ struct TrainerState {
   uint64_t episode_seed = 0;      // its reset seed (resume replays it)
   double episode_return = 0;
   bool success_any = false;
+  bool success_final = false;  // the success test after its latest step
   int64_t episode_updates = 0;
   std::array<double, 6> episode_losses{};  // sums over the episode's updates, metrics.csv order
-  std::vector<double> episode_stats;       // (hook stats) sums over the episode's updates
+  std::vector<double> episode_stats;       // (method + feedback stats) sums over its updates
   EvalResult last_eval;
   int64_t last_eval_step = -1;
   double best_success = 0;
@@ -38,6 +39,7 @@ struct TrainerState {
     v("step", step), v("episode", episode), v("episode_step", episode_step);
     v("episode_first_row", episode_first_row), v("episode_seed", episode_seed);
     v("episode_return", episode_return), v("success_any", success_any);
+    v("success_final", success_final);
     v("episode_updates", episode_updates), v("episode_losses", episode_losses);
     v("last_eval", last_eval), v("last_eval_step", last_eval_step);
     v("best_success", best_success), v("first_solved_step", first_solved_step);

@@ -152,6 +152,13 @@ const ArchiveReader::Entry& ArchiveReader::entry(std::string_view name) const {
 
 uint64_t ArchiveReader::size(std::string_view name) const { return entry(name).size; }
 
+void ArchiveReader::check_whole_elements(std::string_view name, size_t element_size) const {
+  if (size(name) % element_size != 0) {
+    fail("checkpoint record '{}' has a partial element ({} bytes, elements of {})", name,
+         size(name), element_size);
+  }
+}
+
 std::string ArchiveReader::get(std::string_view name) const {
   std::string out(entry(name).size, '\0');
   read_into(name, std::span(out.data(), out.size()));

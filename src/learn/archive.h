@@ -14,6 +14,8 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <vector>
 
 namespace lagea::learn {
 
@@ -27,7 +29,13 @@ class ArchiveWriter {
   void put(std::string_view name, std::span<const char> bytes);
   template <typename T>
   void put_value(std::string_view name, const T& value) {
+    static_assert(std::is_trivially_copyable_v<T>);
     put(name, std::span(reinterpret_cast<const char*>(&value), sizeof value));
+  }
+  template <typename T>
+  void put_vector(std::string_view name, const std::vector<T>& values) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    put(name, std::span(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T)));
   }
   // Finishes the header, flushes to disk and renames PATH.tmp to PATH.
   void commit();
@@ -56,9 +64,19 @@ class ArchiveReader {
   void read_into(std::string_view name, std::span<char> out) const;
   template <typename T>
   T get_value(std::string_view name) const {
+    static_assert(std::is_trivially_copyable_v<T>);
     T value;
     read_into(name, std::span(reinterpret_cast<char*>(&value), sizeof value));
     return value;
+  }
+  // Throws lagea::Error when the record's size is not a whole number of elements.
+  template <typename T>
+  std::vector<T> get_vector(std::string_view name) const {
+    static_assert(std::is_trivially_copyable_v<T>);
+    check_whole_elements(name, sizeof(T));
+    std::vector<T> values(size(name) / sizeof(T));
+    read_into(name, std::span(reinterpret_cast<char*>(values.data()), values.size() * sizeof(T)));
+    return values;
   }
 
  private:
@@ -66,6 +84,7 @@ class ArchiveReader {
     uint64_t offset, size;
   };
   const Entry& entry(std::string_view name) const;
+  void check_whole_elements(std::string_view name, size_t element_size) const;
 
   std::string path_;
   std::FILE* file_ = nullptr;

@@ -1,4 +1,4 @@
-// FuRL: projection heads aligned by ranking, reward r_task + vlm_scale * cos(z_t, z_y), relay RL.
+// FuRL (and furl-no-goal, without the goal image's ranking): projection heads aligned by ranking, reward r_task + vlm_scale * cos(z_t, z_y), relay RL.
 // The reward reuses the ranking update's forward pass (the heads before this update's step).
 #include <torch/torch.h>
 
@@ -13,10 +13,14 @@ namespace {
 
 class Furl : public MethodBase {
  public:
-  Furl(const ShapingConfig& c, const Dims& d, uint64_t seed, bool use_goal)
-      : MethodBase(use_goal ? "furl" : "furl-no-goal", c, d, seed, true),
-        heads_(d, c.heads, Rng::derive(seed, kHeadStream).next_u64()),
-        ranker_(c.ranking, use_goal, Rng::derive(seed, kRankStream).next_u64()) {}
+  Furl(const MethodArgs& args, bool use_goal)
+      : MethodBase(args, true),
+        heads_(dims_, config_.heads, Rng::derive(seed_, kHeadStream).next_u64()),
+        ranker_(config_.ranking, use_goal, Rng::derive(seed_, kRankStream).next_u64()) {
+    declare_fuzzy_columns();
+    loss_ranking_ = columns_.add("loss_ranking");
+    positives_ = columns_.add("positives");
+  }
 
   KeyFrames on_episode_end(const Episode& episode) override {
     check_episode(episode);
@@ -25,19 +29,19 @@ class Furl : public MethodBase {
   }
 
   UpdateResult begin_update(const Batch& batch, int64_t) override {
-    check_batch(batch, false);
+    check_batch(batch, {.frames = true});
     const bool train = train_heads_now();
     // one forward pass for the ranking update and the reward (the heads before this Adam step)
     std::optional<torch::NoGradGuard> no_grad;
     if (!train) no_grad.emplace();
     at::Tensor z_y = heads_.text(instruction_), z = heads_.image(batch.frame_emb_after);
     UpdateResult out = fuzzy_reward(batch, z.detach().matmul(z_y.detach()));
-    out.stats["shaping/positives"] = static_cast<double>(ranker_.positives());
+    out.stats.set(positives_, static_cast<double>(ranker_.positives()));
     if (train) {
       out.train = [this, z_y, z, frames = batch.frame_emb_after](Stats& stats) {
         at::Tensor loss = ranker_.loss(heads_, z_y, z, frames, goal_);
         heads_.step(loss);
-        stats["shaping/loss_ranking"] = loss.item<double>();
+        stats.set(loss_ranking_, loss.item<double>());
       };
     }
     return out;
@@ -55,13 +59,17 @@ class Furl : public MethodBase {
 
   ProjectionHeads heads_;
   Ranker ranker_;
+  Column loss_ranking_, positives_;
 };
 
 }  // namespace
 
-std::unique_ptr<Method> make_furl(const ShapingConfig& config, const Dims& dims, uint64_t seed,
-                                  bool use_goal) {
-  return std::make_unique<Furl>(config, dims, seed, use_goal);
+std::unique_ptr<Method> make_furl(const MethodArgs& args) {
+  return std::make_unique<Furl>(args, true);
+}
+
+std::unique_ptr<Method> make_furl_no_goal(const MethodArgs& args) {
+  return std::make_unique<Furl>(args, false);
 }
 
 }  // namespace lagea::shaping

@@ -20,16 +20,17 @@ double mean_where(const at::Tensor& x, const at::Tensor& mask) {
 
 class Lagea : public MethodBase {
  public:
-  Lagea(const ShapingConfig& c, const Dims& d, uint64_t seed)
-      : MethodBase("lagea", c, d, seed, false),
-        heads_(d, c.heads, Rng::derive(seed, kHeadStream).next_u64()),
-        key_rng_(Rng::derive(seed, kKeyFrameStream)) {
-    if (c.ranking.enabled)
-      ranker_.emplace(c.ranking, true, Rng::derive(seed, kRankStream).next_u64());
+  explicit Lagea(const MethodArgs& args)
+      : MethodBase(args, false),
+        heads_(dims_, config_.heads, Rng::derive(seed_, kHeadStream).next_u64()),
+        key_rng_(Rng::derive(seed_, kKeyFrameStream)),
+        col_(declare(columns_, config_.ranking.enabled)) {
+    if (config_.ranking.enabled) {
+      ranker_.emplace(config_.ranking, true, Rng::derive(seed_, kRankStream).next_u64());
+    }
   }
 
   float task_reward(bool success) const override { return success ? 1.0f : -1.0f; }
-  bool needs_feedback() const override { return true; }
 
   KeyFrames on_episode_end(const Episode& episode) override {
     check_episode(episode);
@@ -40,12 +41,12 @@ class Lagea : public MethodBase {
   }
 
   UpdateResult begin_update(const Batch& batch, int64_t step) override {
-    check_batch(batch, true);
+    check_batch(batch, {.frames = true, .feedback = true});
     at::Tensor has_fb = batch.has_feedback.defined() ? batch.has_feedback.to(torch::kFloat)
                                                      : torch::ones_like(batch.r_task);
     const bool train = train_heads_now();
     ShapedInputs in = project(batch, has_fb, train);
-    UpdateResult out;
+    UpdateResult out{.stats = Stats(columns_)};
     {
       torch::NoGradGuard no_grad;
       ShapedInputs seen = in;
@@ -114,19 +115,19 @@ class Lagea : public MethodBase {
     at::Tensor bce = bce_loss(feedback_psi(z, z_f), y, u, a.tau_bce);
     at::Tensor nce = nce_loss(z_f, z, y, u, a.tau_nce);
     at::Tensor loss = a.lambda_bce * bce + a.lambda_nce * nce;
-    stats["shaping/loss_bce"] = bce.item<double>();
-    stats["shaping/loss_nce"] = nce.item<double>();
+    stats.set(col_.loss_bce, bce.item<double>());
+    stats.set(col_.loss_nce, nce.item<double>());
     if (step >= a.sym_start_step && seen_success_) {
       at::Tensor proximity = ((z.matmul(z_g) + 1.0) / 2.0).detach();
       SymLoss sym =
           sym_loss(z, z_f, b.key_weight * (0.5 + 0.5 * y) * proximity * in.has_feedback, a);
       loss = loss + sym.total;
-      stats["shaping/loss_sym"] = sym.total.item<double>();
+      stats.set(col_.loss_sym, sym.total.item<double>());
     }
     if (ranker_) {
       at::Tensor rank = ranker_->loss(heads_, in.z_y, z, b.frame_emb_after, goal_);
       loss = loss + rank;
-      stats["shaping/loss_ranking"] = rank.item<double>();
+      stats.set(col_.loss_ranking, rank.item<double>());
     }
     heads_.step(loss);
   }
@@ -137,32 +138,49 @@ class Lagea : public MethodBase {
 
   void add_reward_stats(const ShapedReward& r, const ShapedInputs& in, const Batch& b,
                         const at::Tensor& has_fb, Stats& stats) const {
-    stats["shaping/r_goal"] = r.r_goal.mean().item<double>();
-    stats["shaping/r_fb"] = r.r_fb.mean().item<double>();
-    stats["shaping/alpha"] = r.alpha.mean().item<double>();
-    stats["shaping/r_tilde"] = r.r_tilde.mean().item<double>();
-    stats["shaping/rho"] = r.rho;
-    stats["shaping/progress"] = r.progress;
-    stats["shaping/success_ema"] = success_ema_;
-    stats["shaping/reward_mean"] = r.reward.mean().item<double>();
+    stats.set(col_.r_goal, r.r_goal.mean().item<double>());
+    stats.set(col_.r_fb, r.r_fb.mean().item<double>());
+    stats.set(col_.alpha_fb, r.alpha.mean().item<double>());
+    stats.set(col_.r_tilde, r.r_tilde.mean().item<double>());
+    stats.set(col_.rho, r.rho);
+    stats.set(col_.progress, r.progress);
+    stats.set(col_.success_ema, success_ema_);
+    stats.set(col_.reward_mean, r.reward.mean().item<double>());
     // the paper's discrimination gap: mean <z_t, z_f> on success rows minus on failure rows
     at::Tensor psi = feedback_psi(in.z_after, in.z_f);
     at::Tensor fb = has_fb > 0.5, win = (b.success > 0.5).logical_and(fb);
     at::Tensor lose = (b.success <= 0.5).logical_and(fb);
     if (win.any().item<bool>() && lose.any().item<bool>()) {
-      stats["shaping/discrimination_gap"] = mean_where(psi, win) - mean_where(psi, lose);
+      stats.set(col_.discrimination_gap, mean_where(psi, win) - mean_where(psi, lose));
     }
+  }
+
+  // The metric columns, in metrics.csv order ("alpha_fb": SAC's temperature owns "alpha").
+  struct Columns {
+    Column reward_mean, r_goal, r_fb, alpha_fb, r_tilde, rho, progress, success_ema, loss_bce,
+        loss_nce, loss_sym, loss_ranking = -1, discrimination_gap;
+  };
+  static Columns declare(StatColumns& c, bool ranking) {
+    Columns k;
+    k.reward_mean = c.add("reward_mean"), k.r_goal = c.add("r_goal"), k.r_fb = c.add("r_fb");
+    k.alpha_fb = c.add("alpha_fb"), k.r_tilde = c.add("r_tilde"), k.rho = c.add("rho");
+    k.progress = c.add("progress"), k.success_ema = c.add("success_ema");
+    k.loss_bce = c.add("loss_bce"), k.loss_nce = c.add("loss_nce"), k.loss_sym = c.add("loss_sym");
+    if (ranking) k.loss_ranking = c.add("loss_ranking");
+    k.discrimination_gap = c.add("discrimination_gap");
+    return k;
   }
 
   ProjectionHeads heads_;
   std::optional<Ranker> ranker_;
   Rng key_rng_;
+  Columns col_;
 };
 
 }  // namespace
 
-std::unique_ptr<Method> make_lagea(const ShapingConfig& config, const Dims& dims, uint64_t seed) {
-  return std::make_unique<Lagea>(config, dims, seed);
+std::unique_ptr<Method> make_lagea(const MethodArgs& args) {
+  return std::make_unique<Lagea>(args);
 }
 
 }  // namespace lagea::shaping

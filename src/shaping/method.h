@@ -1,21 +1,22 @@
-// The reward methods the training loop calls: sac, liv, liv-proj, relay, furl, furl-no-goal and
-// lagea behind one interface. Per episode end the loop hands over the episode's frame embeddings
-// and gets per-step key-frame weights back; per update it hands over the SAC batch and gets the
-// reward the critic trains on, plus statistics.
+// The reward methods the training loop calls (sac, liv, liv-proj, relay, furl, furl-no-goal,
+// lagea; the table in methods.h lists them) behind one interface. Per episode end the loop hands
+// over the episode's frame embeddings and gets per-step key-frame weights back; per update it
+// hands over the SAC batch and gets the reward the critic trains on, plus statistics.
 #pragma once
 
 #include <ATen/core/Tensor.h>
 
 #include <functional>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "learn/archive.h"
 #include "shaping/config.h"
 #include "shaping/heads.h"
 #include "shaping/key_frames.h"
 #include "shaping/relay.h"
+#include "shaping/stats.h"
 
 namespace lagea::shaping {
 
@@ -23,10 +24,10 @@ namespace lagea::shaping {
 struct Batch {
   at::Tensor frame_emb_before;  // (B x Di) frame before the action
   at::Tensor frame_emb_after;   // (B x Di) frame after the action
-  at::Tensor feedback_emb;      // (B x Df) the episode's reflection embedding (lagea only)
-  at::Tensor key_weight;        // (B) the step's key-frame weight w^_t (lagea only)
+  at::Tensor feedback_emb;      // (B x Df) the episode's reflection embedding (feedback methods)
+  at::Tensor key_weight;        // (B) the step's key-frame weight w^_t (feedback methods)
   at::Tensor success;           // (B) 1 where the success test held after the action
-  at::Tensor r_task;            // (B) sparse task reward, Method::task_reward convention
+  at::Tensor r_task;            // (B) task reward, Method::task_reward convention
   at::Tensor has_feedback;      // (B) optional 1/0; undefined means every row has feedback
 };
 
@@ -36,8 +37,6 @@ struct Episode {
   std::vector<uint8_t> success;     // (T) success test after each action
   std::vector<int> vlm_key_frames;  // step indices the VLM cited (key_frames.mode = vlm)
 };
-
-using Stats = std::map<std::string, double>;  // "shaping/..." scalars for the metrics log
 
 struct UpdateResult {
   at::Tensor reward;  // (B) reward for the critic
@@ -52,6 +51,8 @@ class Method {
  public:
   virtual ~Method() = default;
   virtual const std::string& name() const = 0;
+  // The metric columns this method reports, fixed at construction.
+  virtual const StatColumns& columns() const = 0;
 
   // Goal image embedding (Di) and instruction embedding (Dt), set once before training.
   virtual void set_goal(const at::Tensor& goal_image, const at::Tensor& instruction) = 0;
@@ -67,22 +68,11 @@ class Method {
   virtual float task_reward(bool success) const { return success ? 0.0f : -1.0f; }
   // Relay schedule for relay and furl*, else nullptr.
   virtual RelaySchedule* relay() { return nullptr; }
-  // Whether the loop must query the VLM and fill Batch::feedback_emb / key_weight.
-  virtual bool needs_feedback() const { return false; }
-  // Whether the loop must render and embed frames at all (false for plain SAC).
-  virtual bool needs_frames() const { return true; }
   // Everything a resumed run needs to continue exactly (heads and their Adam, success EMA,
-  // ranking stores, generators, relay schedule), as one file. load throws lagea::Error for a
-  // missing, foreign or mismatched file.
-  virtual void save(const std::string& path) const = 0;
-  virtual void load(const std::string& path) = 0;
+  // ranking stores, generators, relay schedule), as the record `key` of a checkpoint. restore
+  // throws lagea::Error for a missing, foreign or mismatched record.
+  virtual void save(learn::ArchiveWriter& out, const std::string& key) const = 0;
+  virtual void restore(const learn::ArchiveReader& in, const std::string& key) = 0;
 };
-
-// The method names make_method accepts, in the paper's table order.
-const std::vector<std::string>& method_names();
-
-// Throws lagea::Error for an unknown name.
-std::unique_ptr<Method> make_method(const std::string& name, const ShapingConfig& config,
-                                    const Dims& dims, uint64_t seed);
 
 }  // namespace lagea::shaping

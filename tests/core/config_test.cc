@@ -63,7 +63,31 @@ TEST(ConfigTest, BadKeysAndValuesAreRefusedWithTheirNames) {
   expect_error("verbose=maybe", "not a boolean");
   expect_error("method=ppo", "'ppo' is not one of sac|lagea");
   expect_error("seed", "not of the form key=value");
-  EXPECT_EQ(c.seed, 0);  // nothing half-applied
+}
+
+// A list with one bad assignment changes nothing, also the good ones before it.
+TEST(ConfigTest, OverridesApplyAllOrNothing) {
+  OuterConfig c;
+  EXPECT_THROW(apply_overrides(c, {"seed=7", "inner.batch=32", "tau=nan"}), Error);
+  EXPECT_EQ(c.seed, 0);
+  EXPECT_EQ(c.inner.batch, 256);
+  apply_overrides(c, {"seed=7", "inner.batch=32"});
+  EXPECT_EQ(c.seed, 7);
+  EXPECT_EQ(c.inner.batch, 32);
+}
+
+TEST(ConfigTest, ChoicesCanComeFromARegistry) {
+  struct Registry {
+    std::string name = "a";
+    template <class V>
+    void visit(V& v) {
+      v.choice("name", name, std::vector<std::string>{"a", "b-1"}, "a registered name");
+    }
+  } c;
+  apply_overrides(c, {"name=b-1"});
+  EXPECT_EQ(c.name, "b-1");
+  EXPECT_THROW(apply_overrides(c, {"name=c"}), Error);
+  EXPECT_EQ(config_fields(c)[0].choices, (std::vector<std::string>{"a", "b-1"}));
 }
 
 TEST(ConfigTest, TomlRoundTripThroughTheSameFields) {

@@ -3,7 +3,8 @@ target_link_libraries(experiments_tests PRIVATE lagea_experiments GTest::gtest_m
 target_include_directories(experiments_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/learn)
 gtest_discover_tests(experiments_tests DISCOVERY_TIMEOUT 60)
 
-# the shaping methods end to end on a real task (MethodHook); slower, so a binary of its own
-add_executable(method_hook_tests method_hook_test.cc)
-target_link_libraries(method_hook_tests PRIVATE lagea_experiments GTest::gtest_main)
-gtest_discover_tests(method_hook_tests DISCOVERY_TIMEOUT 60)
+# the pipeline's stages and every method end to end on a real task; slower, so a binary of its
+# own. toy_method.cc is a method added through the table alone (docs/shaping.md's checklist).
+add_executable(pipeline_tests pipeline_test.cc toy_method.cc toy_method_test.cc)
+target_link_libraries(pipeline_tests PRIVATE lagea_experiments GTest::gtest_main)
+gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60)

@@ -1,5 +1,5 @@
 // The methods behind make_method on synthetic embeddings: conventions, switches, learning.
-#include "shaping/method.h"
+#include "shaping/methods.h"
 
 #include <gtest/gtest.h>
 #include <torch/torch.h>
@@ -61,9 +61,17 @@ std::unique_ptr<Method> make(const std::string& name, World& world, ShapingConfi
   return m;
 }
 
+// A method's state through a checkpoint file, as the training loop keeps it.
+void save(const Method& m, const std::string& path) {
+  learn::ArchiveWriter out(path);
+  m.save(out, "method");
+  out.commit();
+}
+void load(Method& m, const std::string& path) { m.restore(learn::ArchiveReader(path), "method"); }
+
 // mean <z_t, z_f> on success rows minus failure rows, as reported by lagea
 double gap(Method& m, const Batch& b) {
-  return m.update(b, 0).stats.at("shaping/discrimination_gap");
+  return m.update(b, 0).stats.get("discrimination_gap");
 }
 
 TEST(MakeMethod, EveryNameBuildsAndUnknownIsAnError) {
@@ -79,8 +87,8 @@ TEST(MakeMethod, ConventionsPerMethod) {
     bool lagea = name == "lagea";
     EXPECT_EQ(m->task_reward(true), lagea ? 1.0f : 0.0f) << name;
     EXPECT_EQ(m->task_reward(false), -1.0f) << name;
-    EXPECT_EQ(m->needs_feedback(), lagea) << name;
-    EXPECT_EQ(m->needs_frames(), name != "sac") << name;
+    EXPECT_EQ(find_method(name).inputs.feedback, lagea) << name;
+    EXPECT_EQ(find_method(name).inputs.frames, name != "sac") << name;
     bool relay = name == "relay" || name == "furl" || name == "furl-no-goal";
     EXPECT_EQ(m->relay() != nullptr, relay) << name;
   }
@@ -151,13 +159,12 @@ TEST(Lagea, UpdateReportsFiniteRewardAndStatistics) {
   UpdateResult r = m->update(w.batch(32, 0.3f, *m), 0);
   EXPECT_EQ(r.reward.size(0), 32);
   EXPECT_TRUE(torch::isfinite(r.reward).all().item<bool>());
-  for (const char* key : {"shaping/loss_bce", "shaping/loss_nce", "shaping/loss_ranking",
-                          "shaping/r_goal", "shaping/r_fb", "shaping/alpha", "shaping/rho",
-                          "shaping/progress", "shaping/discrimination_gap"}) {
-    ASSERT_TRUE(r.stats.count(key)) << key;
-    EXPECT_TRUE(std::isfinite(r.stats.at(key))) << key;
+  for (const char* key : {"loss_bce", "loss_nce", "loss_ranking", "r_goal", "r_fb", "alpha_fb",
+                          "rho", "progress", "discrimination_gap"}) {
+    EXPECT_TRUE(std::isfinite(r.stats.get(key))) << key;
   }
-  EXPECT_FALSE(r.stats.count("shaping/loss_sym"));  // before step 25,000
+  EXPECT_FALSE(r.stats.reported("loss_sym"));  // before step 25,000
+  EXPECT_THROW(r.stats.get("positives"), lagea::Error);  // furl's column, not lagea's
 }
 
 TEST(Lagea, SymmetricLossFromItsStartStepOnceASuccessExists) {
@@ -165,10 +172,10 @@ TEST(Lagea, SymmetricLossFromItsStartStepOnceASuccessExists) {
   auto m = make("lagea", w);
   Batch b = w.batch(32, 0.3f, *m);
   m->on_episode_end(w.episode(50, false));
-  EXPECT_FALSE(m->update(b, 30000).stats.count("shaping/loss_sym"));  // no success yet
+  EXPECT_FALSE(m->update(b, 30000).stats.reported("loss_sym"));  // no success yet
   m->on_episode_end(w.episode(50, true));
-  EXPECT_FALSE(m->update(b, 24999).stats.count("shaping/loss_sym"));
-  EXPECT_TRUE(m->update(b, 25000).stats.count("shaping/loss_sym"));
+  EXPECT_FALSE(m->update(b, 24999).stats.reported("loss_sym"));
+  EXPECT_TRUE(m->update(b, 25000).stats.reported("loss_sym"));
 }
 
 TEST(Lagea, FrozenHeadsAblationKeepsTheRewardFixed) {
@@ -178,7 +185,7 @@ TEST(Lagea, FrozenHeadsAblationKeepsTheRewardFixed) {
   auto m = make("lagea", w, frozen);
   Batch b = w.batch(32, 0.3f, *m);
   EXPECT_TRUE(torch::equal(m->update(b, 0).reward, m->update(b, 1).reward));
-  EXPECT_FALSE(m->update(b, 2).stats.count("shaping/loss_bce"));
+  EXPECT_FALSE(m->update(b, 2).stats.reported("loss_bce"));
   auto trained = make("lagea", w);
   EXPECT_FALSE(torch::equal(trained->update(b, 0).reward, trained->update(b, 1).reward));
 }
@@ -190,7 +197,7 @@ TEST(Lagea, HeadsTrainOnEveryKthUpdate) {
   auto m = make("lagea", w, c);
   Batch b = w.batch(16, 0.5f, *m);
   for (int i = 0; i < 4; ++i)
-    EXPECT_EQ(m->update(b, i).stats.count("shaping/loss_bce"), i % 2 == 0);
+    EXPECT_EQ(m->update(b, i).stats.reported("loss_bce"), i % 2 == 0);
   c.heads.every = 0;
   EXPECT_THROW(make_method("lagea", c, kDims, 0), lagea::Error);
 }
@@ -200,7 +207,7 @@ TEST(Lagea, RhoAndDropSwitches) {
   ShapingConfig fixed;
   fixed.rho.adaptive = false;
   auto m = make("lagea", w, fixed);
-  EXPECT_NEAR(m->update(w.batch(32, 0.3f, *m), 0).stats.at("shaping/rho"), 0.25 * 0.5, 1e-12);
+  EXPECT_NEAR(m->update(w.batch(32, 0.3f, *m), 0).stats.get("rho"), 0.25 * 0.5, 1e-12);
   ShapingConfig drop;
   drop.reward.drop = true;
   auto d = make("lagea", w, drop);
@@ -227,19 +234,19 @@ TEST(Lagea, SaveAndLoadRestoreTheHeads) {
   auto dir = std::filesystem::temp_directory_path();
   auto first = (dir / "shaping_heads_test_1.pt").string();
   auto second = (dir / "shaping_heads_test_2.pt").string();
-  trained->save(first);
+  save(*trained, first);
   ShapingConfig frozen;
   frozen.heads.train = false;  // rewards then come from the loaded heads alone
   auto loaded = make("lagea", w, frozen), reloaded = make("lagea", w, frozen);
   auto untouched = make("lagea", w, frozen);  // same seed, so the trained heads' initial state
-  loaded->load(first);
-  loaded->save(second);
-  reloaded->load(second);
+  load(*loaded, first);
+  save(*loaded, second);
+  load(*reloaded, second);
   Batch b = w.batch(16, 0.5f, *trained);
   at::Tensor r = loaded->update(b, 0).reward;
   EXPECT_TRUE(torch::equal(r, reloaded->update(b, 0).reward));
   EXPECT_FALSE(torch::equal(r, untouched->update(b, 0).reward));
-  EXPECT_THROW(loaded->load(first + ".missing"), lagea::Error);
+  EXPECT_THROW(load(*loaded, first + ".missing"), lagea::Error);
   std::filesystem::remove(first);
   std::filesystem::remove(second);
 }
@@ -286,14 +293,14 @@ TEST(MethodState, LoadedMethodContinuesExactly) {
     auto straight = make(name, w, c);
     play(*straight, make_round(w, *straight));
     auto path = (std::filesystem::temp_directory_path() / "lagea_method_state.pt").string();
-    straight->save(path);
+    save(*straight, path);
     auto resumed = make(name, w, c), fresh = make(name, w, c);
-    resumed->load(path);
+    load(*resumed, path);
     Round next = make_round(w, *straight);
     std::vector<float> expected = play(*straight, next);
     EXPECT_EQ(play(*resumed, next), expected) << name;
     EXPECT_NE(play(*fresh, next), expected) << name;
-    EXPECT_THROW(make("sac", w)->load(path), lagea::Error) << name;  // another method's state
+    EXPECT_THROW(load(*make("sac", w), path), lagea::Error) << name;  // another method's state
     std::filesystem::remove(path);
   }
 }

@@ -1,7 +1,10 @@
-// MethodHook on a real Meta-World task with tiny settings: frames before/after each action, the
-// feedback written into an episode's rows, what each key-frame mode does to the weights, and every
-// method and ablation switch through the whole training loop.
-#include "experiments/method_hook.h"
+// The pipeline's stages on a real Meta-World task with tiny settings: frames before/after each
+// action, the feedback written into an episode's rows, what each key-frame mode does to the
+// weights, the method's reward and statistics, and every method and ablation switch through the
+// whole training loop.
+#include "experiments/feedback_channel.h"
+#include "experiments/frame_encoder.h"
+#include "experiments/method_runner.h"
 
 #include <gtest/gtest.h>
 
@@ -11,6 +14,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <optional>
 #include <set>
 
 #include "encoders/image_encoder.h"
@@ -18,6 +22,7 @@
 #include "learn/sac.h"
 #include "run_columns.h"
 #include "shaping/key_frames.h"
+#include "shaping/methods.h"
 
 namespace lagea::experiments {
 namespace {
@@ -31,7 +36,7 @@ constexpr int kHorizon = env::Environment::kHorizon;
 std::vector<std::string> tiny_sets() {
   return {"env.task=reach",
           "env.variant=fixed",
-          "hook.frame_size=16",
+          "frames.size=16",
           "image_encoder.pixels.preprocess.size=8",
           "text_encoder.hash.dim=192",
           "sac.hidden=32",
@@ -71,7 +76,7 @@ const auto* const kTestDirs = ::testing::AddGlobalTestEnvironment(new TestDirs);
 fs::path test_dir(const std::string& suffix = "") {
   std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name() + suffix;
   for (char& ch : name) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
-  fs::path dir = fs::temp_directory_path() / ("lagea_method_hook_" + name);
+  fs::path dir = fs::temp_directory_path() / ("lagea_pipeline_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   TestDirs::all().push_back(dir);
@@ -85,30 +90,39 @@ std::vector<nlohmann::json> read_jsonl(const fs::path& path) {
   return lines;
 }
 
-// Drives a hook through one random-action episode by hand, as the training loop does. Its
-// episodes' feedback lands in their rows at their own end (hook.feedback_lag 0) unless asked.
-class HookDriver {
+// Drives the stages through one random-action episode by hand, as the training loop does. Its
+// episodes' feedback lands in their rows at their own end (delivery.lag 0) unless asked.
+class Driver {
  public:
-  explicit HookDriver(RunConfig config, const fs::path& dir, int feedback_lag = 0)
+  explicit Driver(RunConfig config, const fs::path& dir, int feedback_lag = 0)
       : config_(with_lag(std::move(config), feedback_lag)),
-        hook_(make_hook(config_, dir)),
-        env_(make_metaworld_env(config_.env)),
-        buffer_({env_->obs_dim(), env_->action_dim(), hook_->frame_dim(), hook_->feedback_dim()},
+        env_(make_task_env(config_.env)),
+        frames_(config_.frames, config_.image_encoder, *env_),
+        method_(config_, *env_, &frames_),
+        buffer_({env_->obs_dim(), env_->action_dim(), frames_.dim(),
+                 method_.spec().inputs.feedback ? method_.text_dim() : 0},
                 config_.replay.capacity),
-        rng_(7) {}
+        rng_(7) {
+    if (!method_.spec().inputs.feedback) return;
+    FeedbackChannelOptions o{config_.delivery, config_.feedback,
+                             config_.shaping.key_frames.mode == "vlm", frames_.camera(),
+                             frames_.dim(), dir / "feedback.jsonl", 12};
+    channel_.emplace(o, *env_, method_.method(), *method_.texts(), env_->instruction());
+  }
 
-  // Returns the episode's rows; the hook has seen its end and its feedback (drained). Actions
+  // Returns the episode's rows; the method has seen its end and its feedback (drained). Actions
   // are random, or the scripted expert's (a success).
   EpisodeRows episode(int64_t id, bool expert = false) {
     std::vector<float> obs = env_->reset(rng_.next_u64()).obs, action(env_->action_dim());
-    hook_->on_reset(*env_);
-    std::vector<float> before(hook_->frame_dim()), after(hook_->frame_dim());
-    EpisodeRows rows{id, 0, 0, false, false};
+    frames_.reset(*env_);
+    if (channel_) channel_->reset();
+    EpisodeRows rows{id, 0, kHorizon};
     for (int t = 0; t < kHorizon; ++t) {
       for (float& a : action) a = static_cast<float>(rng_.uniform(-1, 1));
-      if (expert) action = env_->environment()->expert_action();
+      if (expert) action = env_->expert_action();
       EnvStep s = env_->step(action);
-      hook_->on_step(*env_, s, before, after);
+      frames_.step(*env_, s.success);
+      if (channel_) channel_->record(*env_, s.info);
       int64_t row = buffer_.add({.obs = obs,
                                  .action = action,
                                  .reward = s.reward,
@@ -116,15 +130,17 @@ class HookDriver {
                                  .success = s.success,
                                  .episode = id,
                                  .step = t,
-                                 .frame_before = before,
-                                 .frame_after = after});
+                                 .frame_before = frames_.before(),
+                                 .frame_after = frames_.after()});
       if (t == 0) rows.first_row = row;
       obs = s.obs;
-      last_after_ = after;
     }
-    rows.length = kHorizon;
-    hook_->on_episode_end(rows, buffer_);
-    hook_->drain(buffer_);
+    if (channel_) {
+      channel_->end_episode(rows, frames_.episode(), buffer_);
+      channel_->drain();
+    } else {
+      method_.method().on_episode_end(frames_.episode());
+    }
     return rows;
   }
 
@@ -134,39 +150,54 @@ class HookDriver {
     return w;
   }
 
-  ShapingHook& hook() { return *hook_; }
+  // One update's reward and statistics (the head training's included) on a sampled batch.
+  std::vector<double> update(const learn::Batch& batch, int64_t step, std::vector<float>& reward) {
+    std::vector<double> stats(method_.columns().size());
+    method_.begin(batch, step, reward, stats);
+    method_.finish(stats);
+    return stats;
+  }
+  double stat(const std::vector<double>& stats, const std::string& name) const {
+    auto it = std::ranges::find(method_.columns(), name);
+    EXPECT_NE(it, method_.columns().end()) << name;
+    return stats.at(it - method_.columns().begin());
+  }
+
+  FrameEncoder& frames() { return frames_; }
+  MethodRunner& method() { return method_; }
+  FeedbackChannel& channel() { return *channel_; }
   TrainEnv& env() { return *env_; }
   learn::ReplayBuffer& buffer() { return buffer_; }
-  const std::vector<float>& last_after() const { return last_after_; }
 
  private:
   static RunConfig with_lag(RunConfig c, int lag) {
-    c.hook.feedback_lag = lag;
+    c.delivery.lag = lag;
     return c;
   }
 
   RunConfig config_;
-  std::unique_ptr<ShapingHook> hook_;
   std::unique_ptr<TrainEnv> env_;
+  FrameEncoder frames_;
+  MethodRunner method_;
   learn::ReplayBuffer buffer_;
+  std::optional<FeedbackChannel> channel_;
   Rng rng_;
-  std::vector<float> last_after_;
 };
 
-TEST(MethodHook, FrameBeforeIsThePreviousFrameAfter) {
+TEST(FrameEncoder, FrameBeforeIsThePreviousFrameAfter) {
   RunConfig config = tiny_config("liv");
-  HookDriver d(config, test_dir());
+  Driver d(config, test_dir());
   d.episode(0);
-  // the after-frame of the last step is the embedding of what the camera sees now
+  // the after-frame of the last step is the embedding of what the default camera sees now
+  EXPECT_EQ(d.frames().camera(), "corner2");
   auto encoder = encoders::make_image_encoder(config.image_encoder);
-  render::Image now = d.env().environment()->render("corner2", 16, 16);
-  auto expected = encoder->encode(now).values;
-  EXPECT_EQ(d.last_after(), expected);
+  auto expected = encoder->encode(d.env().render("corner2", 16, 16)).values;
+  EXPECT_EQ(std::vector<float>(d.frames().after().begin(), d.frames().after().end()), expected);
   // sample every row many times and compare row t's before with row t-1's after
-  learn::Batch batch({39, 4, d.hook().frame_dim(), 0}, 4000);
+  learn::Batch batch(d.buffer().layout(), 4000);
   Rng rng(3);
   d.buffer().sample(rng, batch);
-  int dim = d.hook().frame_dim();
+  int dim = d.frames().dim();
   std::map<int64_t, std::pair<std::vector<float>, std::vector<float>>> by_row;
   for (int i = 0; i < batch.size; ++i) {
     auto at = [&](const std::vector<float>& v) {
@@ -186,9 +217,9 @@ TEST(MethodHook, FrameBeforeIsThePreviousFrameAfter) {
   EXPECT_GT(moved, 10);  // the arm moves: not one frame copied into both
 }
 
-TEST(MethodHook, FeedbackEmbeddingAndSaliencyWeightsReachTheEpisodesRows) {
+TEST(FeedbackChannel, FeedbackEmbeddingAndSaliencyWeightsReachTheEpisodesRows) {
   fs::path dir = test_dir();
-  HookDriver d(tiny_config("lagea"), dir);
+  Driver d(tiny_config("lagea"), dir);
   EpisodeRows rows = d.episode(0);
   auto log = read_jsonl(dir / "feedback.jsonl");
   ASSERT_EQ(log.size(), 1u);
@@ -205,11 +236,11 @@ TEST(MethodHook, FeedbackEmbeddingAndSaliencyWeightsReachTheEpisodesRows) {
   EXPECT_NEAR(w.front(), w.back(), 1e-6);                 // both endpoints are key frames
 }
 
-// With hook.feedback_lag 1 an episode's feedback enters its rows when the next episode ends,
+// With delivery.lag 1 an episode's feedback enters its rows when the next episode ends,
 // whenever the reflection arrived: the same steps in every run.
-TEST(MethodHook, FeedbackEntersTheRowsOneEpisodeLater) {
+TEST(FeedbackChannel, FeedbackEntersTheRowsOneEpisodeLater) {
   fs::path dir = test_dir();
-  HookDriver d(tiny_config("lagea"), dir, /*feedback_lag=*/1);
+  Driver d(tiny_config("lagea"), dir, /*feedback_lag=*/1);
   auto has_feedback = [&d](const EpisodeRows& rows) {
     auto f = d.buffer().feedback(rows.first_row + 17);
     return std::any_of(f.begin(), f.end(), [](float x) { return x != 0; });
@@ -222,15 +253,15 @@ TEST(MethodHook, FeedbackEntersTheRowsOneEpisodeLater) {
   EXPECT_FALSE(has_feedback(second));
 }
 
-TEST(MethodHook, UniformKeyFramesGiveUnitWeights) {
-  HookDriver d(tiny_config("lagea", {"shaping.key_frames.mode=uniform"}), test_dir());
+TEST(FeedbackChannel, UniformKeyFramesGiveUnitWeights) {
+  Driver d(tiny_config("lagea", {"shaping.key_frames.mode=uniform"}), test_dir());
   EpisodeRows rows = d.episode(0);
   for (float w : d.weights(rows)) ASSERT_FLOAT_EQ(w, 1.0f);
 }
 
-TEST(MethodHook, EvenKeyFramesPeakAtEvenlySpacedSteps) {
+TEST(FeedbackChannel, EvenKeyFramesPeakAtEvenlySpacedSteps) {
   RunConfig config = tiny_config("lagea", {"shaping.key_frames.mode=even"});
-  HookDriver d(config, test_dir());
+  Driver d(config, test_dir());
   std::vector<float> w = d.weights(d.episode(0));
   float peak = *std::max_element(w.begin(), w.end());
   auto keys = shaping::even_key_frames(kHorizon, config.shaping.key_frames.max_frames);
@@ -240,9 +271,9 @@ TEST(MethodHook, EvenKeyFramesPeakAtEvenlySpacedSteps) {
   EXPECT_LT(w[far], 1.0f);
 }
 
-TEST(MethodHook, VlmKeyFramesPeakWhereTheReflectionPoints) {
+TEST(FeedbackChannel, VlmKeyFramesPeakWhereTheReflectionPoints) {
   fs::path dir = test_dir();
-  HookDriver d(tiny_config("lagea", {"shaping.key_frames.mode=vlm"}), dir);
+  Driver d(tiny_config("lagea", {"shaping.key_frames.mode=vlm"}), dir);
   std::vector<float> w = d.weights(d.episode(0));
   auto log = read_jsonl(dir / "feedback.jsonl");
   ASSERT_EQ(log.size(), 1u);
@@ -254,72 +285,62 @@ TEST(MethodHook, VlmKeyFramesPeakWhereTheReflectionPoints) {
   EXPECT_EQ(peaks, static_cast<int>(indices.size()));
 }
 
-TEST(MethodHook, RewardIsFiniteAndStatsAreNamed) {
-  HookDriver d(tiny_config("lagea"), test_dir());
+TEST(MethodRunner, RewardIsFiniteAndStatsAreNamed) {
+  Driver d(tiny_config("lagea"), test_dir());
   d.episode(0);
   learn::Batch batch(d.buffer().layout(), 32);
   Rng rng(5);
   d.buffer().sample(rng, batch);
   std::vector<float> reward(32);
-  std::vector<double> stats(d.hook().stat_names().size());
-  d.hook().reward(batch, 1000, reward, stats);
-  d.hook().after_update(stats);  // the head training's own statistics
+  std::vector<double> stats = d.update(batch, 1000, reward);  // with the heads' own statistics
   for (float r : reward) EXPECT_TRUE(std::isfinite(r));
-  auto names = d.hook().stat_names();
-  for (const char* name : {"r_goal", "r_fb", "alpha_fb", "rho", "progress", "loss_bce", "loss_nce",
-                           "fb_delivered", "fb_episodes_written"}) {
-    auto i = std::find(names.begin(), names.end(), name) - names.begin();
-    ASSERT_LT(i, static_cast<long>(names.size())) << name;
-    EXPECT_TRUE(std::isfinite(stats[i])) << name;
+  for (const char* name : {"r_goal", "r_fb", "alpha_fb", "rho", "progress", "loss_bce", "loss_nce"}) {
+    EXPECT_TRUE(std::isfinite(d.stat(stats, name))) << name;
   }
-  EXPECT_EQ(stats[std::find(names.begin(), names.end(), "fb_episodes_written") - names.begin()], 1);
+  std::vector<double> counts(FeedbackChannel::columns().size());
+  d.channel().counts(counts);
+  EXPECT_EQ(counts, (std::vector<double>{1, 1, 0, 0, 1}));  // submitted, delivered, written
 }
 
-TEST(MethodHook, ResumedHookContinuesTheEpisode) {
+TEST(MethodRunner, RestoredMethodRewardsAsTheSavedOne) {
   fs::path dir = test_dir();
-  HookDriver a(tiny_config("lagea"), dir);
+  Driver a(tiny_config("lagea"), dir);
   a.episode(0);
-  learn::ArchiveWriter out((dir / "hook.ckpt").string());
-  a.hook().save(out);
+  learn::ArchiveWriter out((dir / "stages.ckpt").string());
+  a.method().save(out);
+  a.channel().save(out);
+  a.frames().save(out);
   out.commit();
-  HookDriver b(tiny_config("lagea"), dir);
-  b.hook().restore(learn::ArchiveReader((dir / "hook.ckpt").string()));
+  Driver b(tiny_config("lagea"), dir);
+  learn::ArchiveReader in((dir / "stages.ckpt").string());
+  b.method().restore(in);
+  b.channel().restore(in);
+  b.frames().restore(in);
   // the restored method trains and rewards exactly as the saved one
   learn::Batch batch(a.buffer().layout(), 32);
   Rng rng(5);
   a.buffer().sample(rng, batch);
   std::vector<float> ra(32), rb(32);
-  std::vector<double> sa(a.hook().stat_names().size()), sb(sa.size());
-  a.hook().reward(batch, 1000, ra, sa);
-  a.hook().after_update(sa);
-  b.hook().reward(batch, 1000, rb, sb);
-  b.hook().after_update(sb);
+  EXPECT_EQ(a.update(batch, 1000, ra), b.update(batch, 1000, rb));
   EXPECT_EQ(ra, rb);
 }
 
-// L_sym through the hook on real episodes: absent before its start step, trained from it once an
-// episode (the expert's) succeeded.
-TEST(MethodHook, SymmetricLossTrainsFromItsStartStepAfterASuccess) {
+// L_sym through the stages on real episodes: absent before its start step, trained from it once
+// an episode (the expert's) succeeded.
+TEST(MethodRunner, SymmetricLossTrainsFromItsStartStepAfterASuccess) {
   RunConfig config = tiny_config("lagea", {"shaping.align.sym_start_step=2000"});
-  HookDriver d(config, test_dir());
+  Driver d(config, test_dir());
   d.episode(0);
   d.episode(1, /*expert=*/true);
   ASSERT_GT(d.buffer().size(), 0);
-  const auto names = d.hook().stat_names();
-  const size_t sym = std::find(names.begin(), names.end(), "loss_sym") - names.begin();
-  ASSERT_LT(sym, names.size());
   learn::Batch batch(d.buffer().layout(), 32);
   Rng rng(3);
   std::vector<float> reward(32);
-  std::vector<double> stats(names.size());
   d.buffer().sample(rng, batch);
-  d.hook().reward(batch, 1999, reward, stats);
-  d.hook().after_update(stats);
-  EXPECT_TRUE(std::isnan(stats[sym]));
-  d.hook().reward(batch, 2000, reward, stats);
-  d.hook().after_update(stats);
-  EXPECT_TRUE(std::isfinite(stats[sym]));
-  EXPECT_GT(stats[sym], 0.0);
+  EXPECT_TRUE(std::isnan(d.stat(d.update(batch, 1999, reward), "loss_sym")));
+  double sym = d.stat(d.update(batch, 2000, reward), "loss_sym");
+  EXPECT_TRUE(std::isfinite(sym));
+  EXPECT_GT(sym, 0.0);
 }
 
 // ------------------------------------------------------------------ the whole loop
@@ -348,7 +369,6 @@ LoopRun run_loop(const LoopCase& c, int64_t steps) {
   o.config.train.steps = steps;
   o.run_dir = test_dir();
   o.out = nullptr;
-  o.make_hook = [dir = o.run_dir](const RunConfig& config) { return make_hook(config, dir); };
   fs::path dir = o.run_dir;
   TrainResult result = train(std::move(o));
   RunDir run{dir};
@@ -385,27 +405,28 @@ TEST_P(EveryMethod, TrainsThreeEpisodesWithFiniteLosses) {
   learn::ArchiveReader checkpoint(RunDir{run.result.run_dir}.latest_checkpoint().string());
   EXPECT_EQ(checkpoint.has("plain.sac"), relay);
   if (relay) EXPECT_EQ(run.column("relay_active").back(), 1.0);
+  // the method's own columns, and no other method's
+  EXPECT_EQ(std::ranges::count(run.metrics.header, "r_goal"), GetParam() == "lagea" ? 1 : 0);
   bool feedback = GetParam() == "lagea";
   EXPECT_EQ(run.feedback.size(), feedback ? 3u : 0u);  // drained at the closing checkpoint
   if (!feedback) return;
-  // episode 0's feedback entered its rows when episode 1 ended (hook.feedback_lag 1)
+  // episode 0's feedback entered its rows when episode 1 ended (delivery.lag 1)
   EXPECT_EQ(run.column("fb_episodes_written").back(), 1);
   for (double l : run.column("loss_bce")) EXPECT_TRUE(std::isfinite(l));  // heads train
 }
 
 // A tiny-config run of `method` in `dir` to `steps` (continuing it when `resume`).
-// `overlap` sets both second-thread switches (hook.overlap_heads, train.overlap_plain).
+// `overlap` sets both second-thread switches (train.overlap_heads, train.overlap_plain).
 TrainResult train_tiny(const std::string& method, const fs::path& dir, int64_t steps, bool resume,
                        bool overlap = true) {
   TrainOptions o;
   o.config = tiny_config(method);
   o.config.train.steps = steps;
-  o.config.hook.overlap_heads = overlap;
+  o.config.train.overlap_heads = overlap;
   o.config.train.overlap_plain = overlap;
   o.run_dir = dir;
   o.resume = resume;
   o.out = nullptr;
-  o.make_hook = [dir](const RunConfig& config) { return make_hook(config, dir); };
   return train(std::move(o));
 }
 
@@ -443,7 +464,7 @@ TEST_P(ResumeExactly, SplitRunMatchesTheStraightOne) {
   }
 }
 
-// hook.overlap_heads trains the heads, and train.overlap_plain the relay's plain agent, on a
+// train.overlap_heads trains the heads, and train.overlap_plain the relay's plain agent, on a
 // second thread during the SAC update: the run must be the one the sequential order gives,
 // number for number.
 class Overlapped : public ::testing::TestWithParam<std::string> {};
@@ -479,9 +500,14 @@ INSTANTIATE_TEST_SUITE_P(Methods, ResumeExactly, ::testing::Values("relay", "fur
 INSTANTIATE_TEST_SUITE_P(Methods, Overlapped, ::testing::Values("relay", "furl", "lagea"),
                          method_test_name);
 
-INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod,
-                         ::testing::Values("liv", "liv-proj", "relay", "furl", "furl-no-goal",
-                                           "lagea"),
+// every method of the table but sac (the trainer tests run it), so a new method is tested here
+std::vector<std::string> shaping_methods() {
+  std::vector<std::string> names = shaping::method_names();
+  std::erase(names, "sac");
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod, ::testing::ValuesIn(shaping_methods()),
                          method_test_name);
 
 TEST(Ablations, FixedRhoHoldsRhoAtItsValue) {

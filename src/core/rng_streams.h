@@ -1,0 +1,30 @@
+// The sub-streams of a run seed, all in one place so no two components share a generator:
+// component X draws from Rng::derive(run_seed, X). Numbering is part of every run's numbers:
+// changing one changes what a seed produces.
+#pragma once
+
+#include <cstdint>
+
+#include "core/rng.h"
+
+namespace lagea {
+
+enum class RngStream : uint64_t {
+  kEnvironment = 0,  // env::Environment: the fixed variant's configuration
+  kLoop = 0,         // the training loop: episode seeds, warm-up actions, batches, relay noise
+  kSac = 1,          // the main SAC agent's initialisation and sampling
+  kEval = 2,         // the evaluation episodes' seed
+  kPlainAgent = 3,   // relay RL's plain agent
+  kMethod = 11,      // the shaping method (heads, stores, relay schedule, key frames)
+  kFeedback = 12,    // the reflection backend
+};
+
+inline Rng stream_rng(int64_t run_seed, RngStream stream) {
+  return Rng::derive(static_cast<uint64_t>(run_seed), static_cast<uint64_t>(stream));
+}
+// The seed a component that seeds itself takes from its stream.
+inline uint64_t stream_seed(int64_t run_seed, RngStream stream) {
+  return stream_rng(run_seed, stream).next_u64();
+}
+
+}  // namespace lagea

@@ -1,0 +1,207 @@
+#include "experiments/feedback_channel.h"
+
+#include <fmt/format.h>
+#include <torch/torch.h>
+
+#include <array>
+
+#include "core/error.h"
+
+namespace lagea::experiments {
+
+void DeliveryConfig::validate() const {
+  if (lag < 0) fail("config key 'delivery.lag': {} must be >= 0", lag);
+  if (!(drain_timeout_s >= 0)) {
+    fail("config key 'delivery.drain_timeout_s': {} must be >= 0", drain_timeout_s);
+  }
+  if (vlm_frame_size < 1) {
+    fail("config key 'delivery.vlm_frame_size': {} must be at least 1", vlm_frame_size);
+  }
+}
+
+FeedbackChannel::FeedbackChannel(const FeedbackChannelOptions& o, const TrainEnv& env,
+                                 shaping::Method& method, encoders::EmbeddingCache& texts,
+                                 std::string instruction)
+    : delivery_(o.delivery),
+      key_frames_by_vlm_(o.key_frames_by_vlm),
+      vlm_frames_(o.feedback.vlm != "builtin"),
+      camera_(o.camera),
+      log_path_(o.log_path),
+      method_(method),
+      texts_(texts),
+      instruction_(std::move(instruction)),
+      frame_dim_(o.frame_dim),
+      empty_record_(env.episode_recorder(o.feedback.num_frames)),
+      recorder_(empty_record_) {
+  auto backend = feedback::make_backend(o.feedback, o.seed);
+  async_ = std::make_unique<feedback::AsyncFeedback>(std::move(backend), o.feedback);
+}
+
+const std::vector<std::string>& FeedbackChannel::columns() {
+  static const std::vector<std::string> names = {
+      "fb_submitted", "fb_delivered", "fb_failed", "fb_dropped", "fb_episodes_written"};
+  return names;
+}
+
+void FeedbackChannel::counts(std::span<double> out) const {
+  const feedback::FeedbackStats& s = counts_;
+  std::array<double, 5> values = {double(s.submitted), double(s.delivered), double(s.failed),
+                                  double(s.dropped), double(episodes_written_)};
+  std::copy(values.begin(), values.end(), out.begin());
+}
+
+void FeedbackChannel::reset() {
+  recorder_ = empty_record_;
+  episode_infos_.clear();
+}
+
+void FeedbackChannel::record(TrainEnv& env, const env::StepInfo& info) {
+  episode_infos_.push_back(info);
+  int t = recorder_.record().length();
+  if (!vlm_frames_ || !recorder_.wants_frame(t)) {
+    recorder_.add(info);
+    return;
+  }
+  int side = delivery_.vlm_frame_size;
+  render::Image frame = env.render(camera_, side, side);
+  recorder_.add(info, &frame);
+}
+
+void FeedbackChannel::end_episode(const EpisodeRows& rows, shaping::Episode episode,
+                                  learn::ReplayBuffer& buffer) {
+  Pending pending{rows.first_row, {}, {}};
+  if (key_frames_by_vlm_) {
+    pending.episode = std::move(episode);
+  } else {
+    pending.weights = method_.on_episode_end(episode).weights;
+  }
+  if (async_->submit(static_cast<uint64_t>(rows.episode), recorder_.take())) {
+    pending_.emplace(rows.episode, std::move(pending));
+    ++counts_.submitted;
+  } else {
+    ++counts_.dropped;
+    if (key_frames_by_vlm_) method_.on_episode_end(pending.episode);  // saliency fallback
+  }
+  apply_through(rows.episode - delivery_.lag, buffer);
+}
+
+void FeedbackChannel::drain() {
+  async_->wait_idle(delivery_.drain_timeout_s);
+  collect();
+}
+
+// Logs every reflection that arrived and keeps its result with its pending episode.
+void FeedbackChannel::collect() {
+  for (const auto& d : async_->poll()) {
+    if (!log_) log_ = std::make_unique<feedback::FeedbackLog>(log_path_.string());
+    log_->write(d);
+    auto it = pending_.find(static_cast<int64_t>(d.episode));
+    if (it == pending_.end()) continue;
+    Pending& p = it->second;
+    p.arrived = true;
+    p.ok = d.result.ok();
+    if (p.ok) p.text = d.result.embedding_text(instruction_);
+    if (d.result.reflection) p.vlm_key_frames = d.result.reflection->key_frame_indices;
+  }
+}
+
+// Writes the feedback of every pending episode up to `last` into its rows, in episode order,
+// waiting for reflections still on their way (at most drain_timeout_s each).
+void FeedbackChannel::apply_through(int64_t last, learn::ReplayBuffer& buffer) {
+  while (!pending_.empty() && pending_.begin()->first <= last) {
+    auto& [episode, p] = *pending_.begin();
+    collect();
+    if (!p.arrived &&
+        async_->wait_for(static_cast<uint64_t>(episode), delivery_.drain_timeout_s)) {
+      collect();
+    }
+    apply(episode, p, buffer);  // never arrived: the rows keep zeros ("no feedback")
+    pending_.erase(pending_.begin());
+  }
+}
+
+void FeedbackChannel::apply(int64_t episode, Pending& p, learn::ReplayBuffer& buffer) {
+  if (key_frames_by_vlm_) {
+    p.episode.vlm_key_frames = p.vlm_key_frames;
+    p.weights = method_.on_episode_end(p.episode).weights;
+  }
+  ++counts_.delivered;
+  if (!p.ok) {  // no feedback: the rows keep zeros and are skipped
+    ++counts_.failed;
+    return;
+  }
+  encoders::Embeddings e = texts_.text(std::span(&p.text, 1));
+  buffer.write_feedback(episode, p.first_row, p.weights, e.row(0));
+  ++episodes_written_;
+}
+
+void FeedbackChannel::save(learn::ArchiveWriter& out) const {
+  out.put_vector("feedback.episode_infos", episode_infos_);
+  out.put_value("feedback.episodes_written", episodes_written_);
+  out.put_value("feedback.counts", counts_);
+  save_pending(out);
+  namespace fs = std::filesystem;
+  int64_t log_bytes = fs::exists(log_path_) ? static_cast<int64_t>(fs::file_size(log_path_)) : 0;
+  out.put_value("feedback.log_bytes", log_bytes);
+}
+
+void FeedbackChannel::restore(const learn::ArchiveReader& in) {
+  namespace fs = std::filesystem;
+  episode_infos_ = in.get_vector<env::StepInfo>("feedback.episode_infos");
+  episodes_written_ = in.get_value<int64_t>("feedback.episodes_written");
+  counts_ = in.get_value<feedback::FeedbackStats>("feedback.counts");
+  restore_pending(in);
+  // reflections logged after the checkpoint belong to a future this run no longer has
+  auto log_bytes = in.get_value<int64_t>("feedback.log_bytes");
+  if (fs::exists(log_path_) && static_cast<int64_t>(fs::file_size(log_path_)) > log_bytes) {
+    fs::resize_file(log_path_, static_cast<uintmax_t>(log_bytes));
+  }
+  // the episode in progress: its privileged states again (frames for a VLM are not kept)
+  recorder_ = empty_record_;
+  for (const auto& info : episode_infos_) recorder_.add(info);
+}
+
+// Episodes whose feedback is not in their rows yet, with what arrived for them.
+void FeedbackChannel::save_pending(learn::ArchiveWriter& out) const {
+  std::vector<int64_t> ids;
+  for (const auto& [episode, p] : pending_) {
+    ids.push_back(episode);
+    std::string key = fmt::format("feedback.pending.{}.", episode);
+    out.put_value(key + "first_row", p.first_row);
+    out.put_vector(key + "weights", p.weights);
+    out.put_vector(key + "arrival", std::vector<uint8_t>{p.arrived, p.ok});
+    out.put(key + "text", p.text);
+    out.put_vector(key + "vlm_key_frames", p.vlm_key_frames);
+    if (!key_frames_by_vlm_) continue;
+    at::Tensor frames = p.episode.frame_emb.contiguous();
+    out.put_vector(key + "frames", std::vector<float>(frames.data_ptr<float>(),
+                                                      frames.data_ptr<float>() + frames.numel()));
+    out.put_vector(key + "success", p.episode.success);
+  }
+  out.put_vector("feedback.pending", ids);
+}
+
+void FeedbackChannel::restore_pending(const learn::ArchiveReader& in) {
+  pending_.clear();
+  for (int64_t episode : in.get_vector<int64_t>("feedback.pending")) {
+    std::string key = fmt::format("feedback.pending.{}.", episode);
+    Pending p;
+    p.first_row = in.get_value<int64_t>(key + "first_row");
+    p.weights = in.get_vector<float>(key + "weights");
+    auto arrival = in.get_vector<uint8_t>(key + "arrival");
+    p.arrived = true;  // one that had not arrived never will: this session did not submit it
+    p.ok = arrival.at(0) && arrival.at(1);
+    p.text = in.get(key + "text");
+    p.vlm_key_frames = in.get_vector<int>(key + "vlm_key_frames");
+    if (key_frames_by_vlm_) {
+      auto frames = in.get_vector<float>(key + "frames");
+      p.episode.success = in.get_vector<uint8_t>(key + "success");
+      auto steps = static_cast<int64_t>(p.episode.success.size());
+      p.episode.frame_emb =
+          torch::from_blob(frames.data(), {steps, frame_dim_}, torch::kFloat).clone();
+    }
+    pending_.emplace(episode, std::move(p));
+  }
+}
+
+}  // namespace lagea::experiments

@@ -1,0 +1,125 @@
+// The pipeline's feedback stage (methods whose table entry asks for feedback): each episode is
+// recorded step by step, sent to the asynchronous reflection worker when it ends, every
+// reflection is logged to RUN_DIR/feedback.jsonl, and its text embedding enters the episode's
+// replay rows with the method's key-frame weights when the episode `delivery.lag` episodes later
+// ends: a fixed point, so runs are reproducible under any VLM latency.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "encoders/embedding_cache.h"
+#include "experiments/train_env.h"
+#include "feedback/async_feedback.h"
+#include "feedback/feedback_log.h"
+#include "learn/archive.h"
+#include "learn/replay_buffer.h"
+#include "shaping/method.h"
+
+namespace lagea::experiments {
+
+struct DeliveryConfig {
+  int lag = 1;                     // episodes between an episode's end and its feedback's use
+  double drain_timeout_s = 120.0;  // longest wait for a pending reflection
+  int vlm_frame_size = 256;        // side of the frames a VLM backend is sent (reference)
+
+  template <class V>
+  void visit(V& v) {
+    v("lag", lag,
+      "an episode's reflection enters its rows when the episode this many later ends (waiting "
+      "for a late VLM): a fixed point keeps runs reproducible; 1 leaves the VLM an episode");
+    v("drain_timeout_s", drain_timeout_s,
+      "longest wait for a reflection, before a checkpoint or when its rows are due");
+    v("vlm_frame_size", vlm_frame_size, "side of frames sent to a VLM backend (reference: 256)");
+  }
+  // Throws lagea::Error naming the key of a value out of range.
+  void validate() const;
+};
+
+// A finished episode's place in the replay buffer.
+struct EpisodeRows {
+  int64_t episode = 0;    // id, counted from 0 over the run
+  int64_t first_row = 0;  // buffer row of step 0; later steps follow in ring order
+  int length = 0;
+};
+
+struct FeedbackChannelOptions {
+  const DeliveryConfig& delivery;
+  const feedback::FeedbackConfig& feedback;
+  bool key_frames_by_vlm;  // shaping.key_frames.mode = vlm: weights wait for the reflection
+  std::string camera;      // frames for a VLM backend
+  int frame_dim;           // width of the frame embeddings in an Episode
+  std::filesystem::path log_path;
+  uint64_t seed;  // the backend's generator
+};
+
+class FeedbackChannel {
+ public:
+  // `method` gives the key-frame weights; `texts` embeds reflections. Both outlive the channel.
+  FeedbackChannel(const FeedbackChannelOptions& options, const TrainEnv& env,
+                  shaping::Method& method, encoders::EmbeddingCache& texts,
+                  std::string instruction);
+
+  // The metrics.csv columns counts() fills.
+  static const std::vector<std::string>& columns();
+  // Episodes submitted, delivered, failed, dropped and written into rows, as the loop stands.
+  void counts(std::span<double> out) const;
+
+  void reset();  // an episode starts
+  // After every env step: its privileged state (and for a VLM, at sampled steps, a frame).
+  void record(TrainEnv& env, const env::StepInfo& info);
+  // The episode ended: the method's key frames (now, or on delivery in vlm mode), the reflection
+  // requested, and every reflection now due written into its episode's rows.
+  void end_episode(const EpisodeRows& rows, shaping::Episode episode, learn::ReplayBuffer& buffer);
+  // Before a checkpoint: every submitted reflection arrives and is logged; none is applied early,
+  // so a resumed run applies them at the same episode ends as one that never stopped.
+  void drain();
+
+  void save(learn::ArchiveWriter& out) const;
+  void restore(const learn::ArchiveReader& in);
+
+ private:
+  // A finished episode whose reflection has not entered its rows yet.
+  struct Pending {
+    int64_t first_row = 0;
+    std::vector<float> weights;  // (T) key-frame weights; in vlm mode known only on delivery
+    shaping::Episode episode;    // vlm mode: key frames wait for the VLM's indices
+    bool arrived = false;
+    bool ok = false;                  // a usable reflection (or free text) to embed
+    std::string text;                 // what gets embedded
+    std::vector<int> vlm_key_frames;  // the steps the reflection cited
+  };
+
+  void collect();
+  void apply_through(int64_t last, learn::ReplayBuffer& buffer);
+  void apply(int64_t episode, Pending& p, learn::ReplayBuffer& buffer);
+  void save_pending(learn::ArchiveWriter& out) const;
+  void restore_pending(const learn::ArchiveReader& in);
+
+  DeliveryConfig delivery_;
+  bool key_frames_by_vlm_;
+  bool vlm_frames_;  // a VLM backend: sampled frames go into the episode record
+  std::string camera_;
+  std::filesystem::path log_path_;  // opened at the first delivery
+  shaping::Method& method_;
+  encoders::EmbeddingCache& texts_;
+  std::string instruction_;
+  int frame_dim_;
+  feedback::EpisodeRecorder empty_record_, recorder_;
+  std::vector<env::StepInfo> episode_infos_;  // (T) privileged states, to rebuild on resume
+  std::map<int64_t, Pending> pending_;        // episode id -> rows waiting for feedback
+  std::unique_ptr<feedback::FeedbackLog> log_;
+  int64_t episodes_written_ = 0;  // episodes whose rows got a feedback embedding
+  // Episodes submitted or dropped, and reflections delivered into rows (failed: without
+  // feedback), counted where the loop stands, not where the worker is: reproducible.
+  feedback::FeedbackStats counts_;
+  std::unique_ptr<feedback::AsyncFeedback> async_;  // last member: its workers stop first
+};
+
+}  // namespace lagea::experiments
