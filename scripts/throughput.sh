@@ -3,7 +3,7 @@
 # feedback, shaping and head updates, SAC update) on the same task, measured in one run.
 # The timed part is after a short warm-up, so both numbers are dominated by the update phase.
 #   bash scripts/throughput.sh [TASK] [STEPS] [TRAIN FLAGS...]   (default: reach, 6000 steps)
-# Extra flags go to both `lagea train` runs, e.g. --set hook.overlap_heads=false.
+# Extra flags go to both `lagea train` runs, e.g. --set train.overlap_heads=false.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 task=${1:-reach}

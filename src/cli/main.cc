@@ -1,6 +1,7 @@
 // lagea: the command-line entry point. It only parses flags and calls library code.
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <iostream>
 
 #include "cli/command.h"
@@ -30,6 +31,18 @@ int main(int argc, char** argv) {
     if (json) std::cout << summary.dump() << std::endl;
   } catch (const lagea::Error& e) {
     std::cerr << "lagea: error: " << e.what() << std::endl;
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "lagea: error: " << e.what() << std::endl;
+    return 2;
+  } catch (const nlohmann::json::exception& e) {
+    std::cerr << "lagea: error: malformed JSON: " << e.what() << std::endl;
+    return 2;
+  } catch (const std::exception& e) {  // nothing else should get here: say so
+    std::cerr << "lagea: internal error (please report it): " << e.what() << std::endl;
+    return 2;
+  } catch (...) {
+    std::cerr << "lagea: internal error (please report it): unknown exception" << std::endl;
     return 2;
   }
   return 0;

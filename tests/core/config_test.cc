@@ -76,14 +76,16 @@ TEST(ConfigTest, OverridesApplyAllOrNothing) {
   EXPECT_EQ(c.inner.batch, 32);
 }
 
+struct RegistryConfig {
+  std::string name = "a";
+  template <class V>
+  void visit(V& v) {
+    v.choice("name", name, std::vector<std::string>{"a", "b-1"}, "a registered name");
+  }
+};
+
 TEST(ConfigTest, ChoicesCanComeFromARegistry) {
-  struct Registry {
-    std::string name = "a";
-    template <class V>
-    void visit(V& v) {
-      v.choice("name", name, std::vector<std::string>{"a", "b-1"}, "a registered name");
-    }
-  } c;
+  RegistryConfig c;
   apply_overrides(c, {"name=b-1"});
   EXPECT_EQ(c.name, "b-1");
   EXPECT_THROW(apply_overrides(c, {"name=c"}), Error);

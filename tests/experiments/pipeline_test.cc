@@ -321,7 +321,11 @@ TEST(MethodRunner, RestoredMethodRewardsAsTheSavedOne) {
   Rng rng(5);
   a.buffer().sample(rng, batch);
   std::vector<float> ra(32), rb(32);
-  EXPECT_EQ(a.update(batch, 1000, ra), b.update(batch, 1000, rb));
+  auto comparable = [](std::vector<double> stats) {  // NaN: never reported
+    for (double& x : stats) x = std::isnan(x) ? -1e300 : x;
+    return stats;
+  };
+  EXPECT_EQ(comparable(a.update(batch, 1000, ra)), comparable(b.update(batch, 1000, rb)));
   EXPECT_EQ(ra, rb);
 }
 

@@ -18,6 +18,25 @@ std::string error_of(const std::vector<std::string>& sets) {
   return "";
 }
 
+// The shaping methods build their task reward from the success flag, so the dense oracle would
+// reach only relay's plain agent: refused, not silently ignored.
+TEST(RunConfig, DenseRewardIsForSacOnly) {
+  EXPECT_EQ(error_of({"train.method=sac", "env.reward=dense"}), "");
+  EXPECT_NE(error_of({"train.method=furl", "env.reward=dense"}).find("oracle baseline of method sac"),
+            std::string::npos);
+}
+
+TEST(RunConfig, MethodsAreTheTablesAndOldKeysPointToTheirNewNames) {
+  EXPECT_NE(error_of({"train.method=dreamer"}).find("not one of sac|liv|"), std::string::npos);
+  EXPECT_NE(error_of({"hook.feedback_lag=2"}).find("now 'delivery.lag'"), std::string::npos);
+}
+
+TEST(RunConfig, ConfigureIsAllOrNothing) {
+  RunConfig c;
+  EXPECT_THROW(configure(c, "", {"env.seed=7", "sac.tau=nan"}), Error);
+  EXPECT_EQ(c.env.seed, 0);
+}
+
 TEST(RunConfig, SetOverridesEveryComponent) {
   RunConfig c;
   configure(c, "",

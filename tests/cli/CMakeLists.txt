@@ -1,0 +1,5 @@
+# main turns every exception into one line on stderr and exit code 2; here a filesystem error
+# (a run directory that cannot be created), which once ended in std::terminate.
+add_test(NAME cli.FilesystemErrorIsOneLineAndExitCodeTwo
+         COMMAND sh -c "$<TARGET_FILE:lagea> train --task reach --steps 10 --run-dir /proc/lagea_denied 2>\"$0\"; rc=$?; cat \"$0\"; test $rc -eq 2 && test $(wc -l < \"$0\") -eq 1 && grep -q '^lagea: error: ' \"$0\""
+         ${CMAKE_CURRENT_BINARY_DIR}/filesystem_error.txt)
