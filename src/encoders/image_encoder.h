@@ -20,7 +20,7 @@ namespace lagea::encoders {
 
 struct PixelsConfig {
   PreprocessConfig preprocess{.crop = "none", .size = 16, .normalise = "clip"};
-  bool centre = true;  // subtract each vector's mean, so cosine = Pearson correlation of pixels
+  bool centre = true;
 
   template <class V>
   void visit(V& v) {
@@ -31,11 +31,11 @@ struct PixelsConfig {
 
 struct RandConvConfig {
   PreprocessConfig preprocess{.crop = "none", .size = 84, .normalise = "clip"};
-  int layers = 3;      // a 4x4/4 patch layer, then 3x3 stride-2 convolutions: 84 px -> 6 x 6
-  int channels = 32;   // per layer; 32 keeps 84-px frames near 0.1 ms each
-  int pool = 4;        // final map averaged to pool x pool cells, keeping coarse layout
-  bool centre = true;  // subtract each vector's mean: ReLU features share a large positive part
-  int64_t seed = 1;    // fixed so embeddings compare across runs (not the run seed)
+  int layers = 3;
+  int channels = 32;
+  int pool = 4;
+  bool centre = true;
+  int64_t seed = 1;
 
   template <class V>
   void visit(V& v) {
@@ -50,9 +50,9 @@ struct RandConvConfig {
 
 struct HistogramConfig {
   PreprocessConfig preprocess{.crop = "none", .size = 64, .normalise = "unit"};
-  int grid = 2;              // grid x grid cells, each with its own histograms (coarse layout)
-  int colour_bins = 4;       // per channel; joint RGB histogram of colour_bins^3 bins
-  int orientation_bins = 8;  // gradient orientations, magnitude-weighted (edges, shapes)
+  int grid = 2;
+  int colour_bins = 4;
+  int orientation_bins = 8;
 
   template <class V>
   void visit(V& v) {
@@ -73,8 +73,8 @@ struct TorchScriptImageConfig {
 };
 
 struct ImageEncoderConfig {
-  std::string spec = "pixels";  // best mean probe correlation at <= 1 ms/frame (docs/encoders.md)
-  int batch = 64;  // frames per forward pass; bounds activation memory of large networks
+  std::string spec = "pixels";
+  int batch = 64;
   PixelsConfig pixels;
   RandConvConfig randconv;
   HistogramConfig histogram;

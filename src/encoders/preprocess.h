@@ -11,9 +11,9 @@
 namespace lagea::encoders {
 
 struct PreprocessConfig {
-  std::string crop = "centre";     // centre: largest centred square (CLIP/LIV); none: whole frame
-  int size = 224;                  // output side in pixels (LIV/CLIP input)
-  std::string normalise = "clip";  // clip: (x/255 - CLIP mean) / CLIP std; unit: x/255
+  std::string crop = "centre";
+  int size = 224;
+  std::string normalise = "clip";
 
   template <class V>
   void visit(V& v) {

@@ -17,9 +17,9 @@ namespace lagea::encoders {
 
 struct ProbeConfig {
   env::EnvConfig env{.variant = "random"};  // random: each episode seed gives a new layout
-  int episodes = 3;                // expert and random episodes each; episode i uses seed + i
-  std::string camera = "corner2";  // the LaGEA/FuRL training camera
-  int size = 84;                   // rendered side: the pixel-RL training resolution
+  int episodes = 3;
+  std::string camera = "corner2";
+  int size = 84;
 
   template <class V>
   void visit(V& v) {

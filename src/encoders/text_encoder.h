@@ -15,10 +15,10 @@
 namespace lagea::encoders {
 
 struct HashTextConfig {
-  int dim = 768;             // GPT-2 base's width, so heads are shaped as with the paper's encoder
-  int word_ngrams = 2;       // unigrams and bigrams: "open drawer" differs from "drawer open"
-  int char_ngram = 3;        // character trigrams inside words: "drawers" stays near "drawer"
-  double char_weight = 0.5;  // trigrams are many per word; keep words the main signal
+  int dim = 768;
+  int word_ngrams = 2;
+  int char_ngram = 3;
+  double char_weight = 0.5;
 
   template <class V>
   void visit(V& v) {
@@ -30,7 +30,7 @@ struct HashTextConfig {
 };
 
 struct OpenAiEmbeddingsConfig {
-  int batch = 32;  // inputs per request: servers cap batch size (llama.cpp -ub, TEI 32)
+  int batch = 32;
   net::HttpConfig http{.read_timeout_s = 30.0};  // an embedding takes milliseconds to seconds
 
   template <class V>
@@ -41,7 +41,7 @@ struct OpenAiEmbeddingsConfig {
 };
 
 struct TextEncoderConfig {
-  std::string spec = "hash";  // weightless default; the paper uses GPT-2 (use openai:URL#gpt2)
+  std::string spec = "hash";
   HashTextConfig hash;
   OpenAiEmbeddingsConfig openai;
 

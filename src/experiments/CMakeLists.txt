@@ -1,4 +1,4 @@
-add_library(lagea_experiments evaluate.cc feedback_channel.cc frame_encoder.cc launch.cc
+add_library(lagea_experiments agents.cc evaluate.cc feedback_channel.cc frame_encoder.cc launch.cc
             method_runner.cc plot.cc progress.cc relay_agent.cc run_config.cc run_dir.cc
             run_logs.cc side_thread.cc stop_signals.cc sweep.cc train_env.cc trainer.cc
             trainer_state.cc)

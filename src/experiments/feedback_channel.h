@@ -25,9 +25,9 @@
 namespace lagea::experiments {
 
 struct DeliveryConfig {
-  int lag = 1;                     // episodes between an episode's end and its feedback's use
-  double drain_timeout_s = 120.0;  // longest wait for a pending reflection
-  int vlm_frame_size = 256;        // side of the frames a VLM backend is sent (reference)
+  int lag = 1;
+  double drain_timeout_s = 120.0;
+  int vlm_frame_size = 256;
 
   template <class V>
   void visit(V& v) {

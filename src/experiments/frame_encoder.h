@@ -18,8 +18,8 @@
 namespace lagea::experiments {
 
 struct FrameConfig {
-  std::string camera = "";  // "" = the task family's default camera
-  int size = 64;            // rendered side in px
+  std::string camera = "";
+  int size = 64;
 
   template <class V>
   void visit(V& v) {

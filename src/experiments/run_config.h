@@ -20,14 +20,14 @@ namespace lagea::experiments {
 
 // The run seed is env.seed: the fixed variant's configuration and every stream derive from it.
 struct TrainConfig {
-  std::string method = "sac";  // reward method (shaping/methods.h's table)
-  int64_t steps = 1'000'000;   // env steps in total (paper)
-  int64_t warmup = 10'000;     // uniform random actions before the first update (reference)
-  int updates_per_step = 1;    // gradient updates per env step after warm-up (reference)
-  int threads = 1;             // libtorch threads: 1 leaves the other core to the simulator
-  bool overlap_plain = true;   // relay RL: the plain agent updates beside the main one
-  bool overlap_heads = true;   // the method's heads train beside the SAC update
-  int64_t checkpoint_every = 50'000;  // env steps between checkpoints (plus one at the end)
+  std::string method = "sac";
+  int64_t steps = 1'000'000;
+  int64_t warmup = 10'000;
+  int updates_per_step = 1;
+  int threads = 1;
+  bool overlap_plain = true;
+  bool overlap_heads = true;
+  int64_t checkpoint_every = 50'000;
 
   template <class V>
   void visit(V& v) {
@@ -48,9 +48,9 @@ struct TrainConfig {
 };
 
 struct EvalConfig {
-  int64_t every = 10'000;     // env steps between evaluations (reference)
-  int episodes_random = 10;   // episodes per evaluation on random-goal tasks (reference)
-  int episodes_fixed = 1;     // fixed goal: env and policy are deterministic, one suffices
+  int64_t every = 10'000;
+  int episodes_random = 10;
+  int episodes_fixed = 1;
 
   template <class V>
   void visit(V& v) {
@@ -70,7 +70,7 @@ struct RunConfig {
   FrameConfig frames;
   DeliveryConfig delivery;
   encoders::ImageEncoderConfig image_encoder;
-  encoders::TextEncoderConfig text_encoder;  // instruction and feedback text
+  encoders::TextEncoderConfig text_encoder;
   feedback::FeedbackConfig feedback;
   shaping::ShapingConfig shaping;
 

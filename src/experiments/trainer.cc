@@ -8,12 +8,12 @@
 
 #include "core/error.h"
 #include "core/rng_streams.h"
+#include "experiments/agents.h"
 #include "experiments/feedback_channel.h"
 #include "experiments/frame_encoder.h"
 #include "experiments/method_runner.h"
 #include "experiments/plot.h"
 #include "experiments/progress.h"
-#include "experiments/relay_agent.h"
 #include "experiments/run_logs.h"
 #include "experiments/stop_signals.h"
 #include "experiments/trainer_state.h"
@@ -30,6 +30,51 @@ std::optional<FrameEncoder> make_frames(const RunConfig& c, const TrainEnv& env)
   return std::make_optional<FrameEncoder>(c.frames, c.image_encoder, env);
 }
 
+std::optional<FeedbackChannel> make_feedback(const RunConfig& c, const TrainEnv& env,
+                                             const FrameEncoder* frames, MethodRunner& method,
+                                             const RunDir& dir) {
+  if (!method.spec().inputs.feedback) return std::nullopt;
+  FeedbackChannelOptions o{c.delivery,       c.feedback,    c.shaping.key_frames.mode == "vlm",
+                           frames->camera(), frames->dim(), dir.root / "feedback.jsonl",
+                           stream_seed(c.env.seed, RngStream::kFeedback)};
+  return std::make_optional<FeedbackChannel>(o, env, method.method(), *method.texts(),
+                                             env.instruction());
+}
+
+// The replay layout: frames for methods with frames, a feedback embedding for feedback methods.
+learn::ReplayLayout replay_layout(const TrainEnv& env, const FrameEncoder* frames,
+                                  const MethodRunner& method) {
+  return {env.obs_dim(), env.action_dim(), frames ? frames->dim() : 0,
+          method.spec().inputs.feedback ? method.text_dim() : 0};
+}
+
+// The metrics.csv columns after SAC's: the method's, then the feedback channel's.
+std::vector<std::string> stat_columns(const MethodRunner& method) {
+  std::vector<std::string> columns = method.columns();
+  if (method.spec().inputs.feedback) {
+    const auto& fb = FeedbackChannel::columns();
+    columns.insert(columns.end(), fb.begin(), fb.end());
+  }
+  return columns;
+}
+
+// The environment's state is not saved: the episode in progress is replayed from its seed and
+// actions, which the environment contract makes bit-identical. Throws lagea::Error otherwise.
+std::vector<float> replay_episode(TrainEnv& env, const TrainerState& state,
+                                  const std::vector<float>& actions,
+                                  const std::vector<float>& saved_obs, const RunDir& dir) {
+  std::vector<float> obs = env.reset(state.episode_seed).obs;
+  const size_t n = static_cast<size_t>(env.action_dim());
+  for (size_t i = 0; i < actions.size(); i += n) obs = env.step(std::span(actions).subspan(i, n)).obs;
+  if (obs != saved_obs) {
+    fail(
+        "cannot resume from '{}': replaying the current episode did not reproduce the saved "
+        "observation (is the environment deterministic, and the same task and seed?)",
+        dir.latest_checkpoint().string());
+  }
+  return obs;
+}
+
 class Trainer {
  public:
   Trainer(TrainOptions& o)
@@ -38,23 +83,17 @@ class Trainer {
         dir_{o.run_dir},
         env_(o.make_env(config_.env)),
         frames_(make_frames(config_, *env_)),
-        layout_{env_->obs_dim(), env_->action_dim(), frames_ ? frames_->dim() : 0, 0},
         method_(config_, *env_, frames_ ? &*frames_ : nullptr),
-        buffer_(with_feedback(layout_), config_.replay.capacity),
+        buffer_(replay_layout(*env_, frames_ ? &*frames_ : nullptr, method_),
+                config_.replay.capacity),
         batch_(buffer_.layout(), config_.sac.batch_size),
         reward_(config_.sac.batch_size),
-        sac_(config_.sac, layout_.obs_dim, layout_.action_dim,
-             stream_seed(config_.env.seed, RngStream::kSac)),
+        stats_(stat_columns(method_).size()),
+        feedback_(make_feedback(config_, *env_, frames_ ? &*frames_ : nullptr, method_, dir_)),
+        agents_(config_, env_->obs_dim(), env_->action_dim(), method_.method().relay()),
+        action_(env_->action_dim()),
         rng_(stream_rng(config_.env.seed, RngStream::kLoop)),
         progress_(o.out, config_.train.steps) {
-    if (method_.spec().inputs.feedback) feedback_.emplace(channel_options(), *env_, method_.method(),
-                                                          *method_.texts(), env_->instruction());
-    if (shaping::RelaySchedule* schedule = method_.method().relay()) {
-      relay_.emplace(*schedule, config_.sac, layout_.obs_dim, layout_.action_dim,
-                     stream_seed(config_.env.seed, RngStream::kPlainAgent),
-                     config_.train.overlap_plain, config_.train.threads);
-    }
-    stats_.assign(stat_columns().size(), 0.0);
     state_.episode_stats.assign(stats_.size(), 0.0);
   }
   // An update that threw may leave the head training running on batch_, a later member.
@@ -71,7 +110,7 @@ class Trainer {
       resume();
     } else {
       write_file_atomic(dir_.config(), to_toml(config_));
-      logs_.emplace(dir_, stat_columns());
+      logs_.emplace(dir_, stat_columns(method_));
       start_episode();
     }
     resumed_from_ = state_.step;
@@ -111,10 +150,8 @@ class Trainer {
   void act() {
     if (state_.step < config_.train.warmup) {
       for (auto& a : action_) a = static_cast<float>(rng_.uniform(-1, 1));
-    } else if (relay_ && relay_->acts_at(state_.episode_step)) {
-      relay_->act(obs_, rng_, action_);
     } else {
-      sac_.act(obs_, /*deterministic=*/false, action_);
+      agents_.act(obs_, state_.episode_step, rng_, action_);
     }
   }
 
@@ -143,20 +180,11 @@ class Trainer {
     for (int u = 0; u < config_.train.updates_per_step; ++u) {
       buffer_.sample(rng_, batch_);
       method_.begin(batch_, state_.step, reward_, method_stats);  // reward; heads start training
-      learn::SacStats s = relay_ ? relay_->update(sac_, batch_, reward_)  // + the plain agent
-                                 : sac_.update(batch_, reward_);
+      learn::SacStats s = agents_.update(batch_, reward_);        // SAC (+ relay's plain agent)
       method_.finish(method_stats);                                // heads done
       if (feedback_) feedback_->counts(std::span(stats_).subspan(method_stats.size()));
-      add_to_episode(s);
+      state_.add_update(s, stats_);
     }
-  }
-
-  void add_to_episode(const learn::SacStats& s) {
-    auto& sum = state_.episode_losses;
-    sum[0] += s.critic_loss, sum[1] += s.actor_loss, sum[2] += s.alpha_loss;
-    sum[3] += s.alpha, sum[4] += s.q_mean, sum[5] += s.entropy;
-    for (size_t i = 0; i < stats_.size(); ++i) state_.episode_stats[i] += stats_[i];
-    ++state_.episode_updates;
   }
 
   // ------------------------------------------------------------------ episodes
@@ -174,18 +202,12 @@ class Trainer {
   }
 
   void start_episode() {
-    state_.episode_seed = rng_.next_u64();
-    state_.episode_step = 0;
-    state_.episode_return = 0;
-    state_.success_any = state_.success_final = false;
-    state_.episode_updates = 0;
-    state_.episode_losses.fill(0.0);
-    std::fill(state_.episode_stats.begin(), state_.episode_stats.end(), 0.0);
+    state_.begin_episode(rng_.next_u64());
     episode_actions_.clear();
     obs_ = env_->reset(state_.episode_seed).obs;
     if (frames_) frames_->reset(*env_);
     if (feedback_) feedback_->reset();
-    if (relay_) relay_->begin_episode();
+    agents_.begin_episode();
     episode_start_ = Clock::now();
   }
 
@@ -195,16 +217,11 @@ class Trainer {
     int episodes =
         eval_env_->fixed_goal() ? config_.eval.episodes_fixed : config_.eval.episodes_random;
     auto policy = [this](std::span<const float> obs, std::span<float> action) {
-      sac_.act(obs, /*deterministic=*/true, action);
+      agents_.act_deterministic(obs, action);
     };
     EvalResult r = evaluate(*eval_env_, policy, episodes, eval_seed(config_.env.seed));
     logs_->eval(state_.step, r, wall_s());
-    state_.last_eval = r;
-    state_.last_eval_step = state_.step;
-    state_.best_success = std::max(state_.best_success, r.success_final);
-    if (r.success_final >= 1.0 && state_.first_solved_step < 0) {
-      state_.first_solved_step = state_.step;
-    }
+    state_.add_eval(r);
     progress_.eval(state_.step, r);
   }
 
@@ -215,8 +232,7 @@ class Trainer {
     state_.wall_s = wall_s();
     learn::ArchiveWriter out(dir_.latest_checkpoint().string());
     save_trainer_state(out, state_, rng_, obs_, episode_actions_);
-    sac_.save(out, "agent.");
-    if (relay_) relay_->save(out);
+    agents_.save(out);
     buffer_.save(out);
     if (frames_) frames_->save(out);
     if (feedback_) feedback_->save(out);
@@ -229,51 +245,14 @@ class Trainer {
     std::vector<float> saved_obs;
     restore_trainer_state(in, state_, rng_, saved_obs, episode_actions_, buffer_.layout(),
                           stats_.size());
-    sac_.restore(in, "agent.");
-    if (relay_) relay_->restore(in);
+    agents_.restore(in);
     buffer_.restore(in);
     if (frames_) frames_->restore(in);
     if (feedback_) feedback_->restore(in);
     method_.restore(in);
-    replay_episode(saved_obs);
-    logs_.emplace(dir_, stat_columns(), &state_);
+    obs_ = replay_episode(*env_, state_, episode_actions_, saved_obs, dir_);
+    logs_.emplace(dir_, stat_columns(method_), &state_);
     wall_before_ = state_.wall_s;
-  }
-
-  // The environment's state is not saved: the episode in progress is replayed from its seed and
-  // actions, which the environment contract makes bit-identical.
-  void replay_episode(const std::vector<float>& saved_obs) {
-    obs_ = env_->reset(state_.episode_seed).obs;
-    for (size_t i = 0; i < episode_actions_.size(); i += layout_.action_dim) {
-      obs_ = env_->step(std::span(episode_actions_).subspan(i, layout_.action_dim)).obs;
-    }
-    if (obs_ != saved_obs) {
-      fail(
-          "cannot resume from '{}': replaying the current episode did not reproduce the saved "
-          "observation (is the environment deterministic, and the same task and seed?)",
-          dir_.latest_checkpoint().string());
-    }
-  }
-
-  // ------------------------------------------------------------------ helpers
-  FeedbackChannelOptions channel_options() const {
-    return {config_.delivery, config_.feedback, config_.shaping.key_frames.mode == "vlm",
-            frames_->camera(),  frames_->dim(),   dir_.root / "feedback.jsonl",
-            stream_seed(config_.env.seed, RngStream::kFeedback)};
-  }
-
-  learn::ReplayLayout with_feedback(learn::ReplayLayout layout) const {
-    if (method_.spec().inputs.feedback) layout.feedback_dim = method_.text_dim();
-    return layout;
-  }
-
-  std::vector<std::string> stat_columns() const {
-    std::vector<std::string> columns = method_.columns();
-    if (feedback_) {
-      const auto& fb = FeedbackChannel::columns();
-      columns.insert(columns.end(), fb.begin(), fb.end());
-    }
-    return columns;
   }
 
   double wall_s() const {
@@ -290,16 +269,14 @@ class Trainer {
   RunDir dir_;
   std::unique_ptr<TrainEnv> env_, eval_env_;
   std::optional<FrameEncoder> frames_;  // methods with frames
-  learn::ReplayLayout layout_;
   MethodRunner method_;
   learn::ReplayBuffer buffer_;
   learn::Batch batch_;                      // read by the head training until method_.finish()
   std::vector<float> reward_;               // (batch) what SAC trains on
   std::vector<double> stats_;               // (method + feedback columns) of the last update
   std::optional<FeedbackChannel> feedback_;  // methods with feedback
-  learn::Sac sac_;
-  std::optional<RelayAgent> relay_;  // relay RL (relay, furl*)
-  std::vector<float> action_ = std::vector<float>(layout_.action_dim);  // (action_dim)
+  Agents agents_;
+  std::vector<float> action_;                // (action_dim)
   std::vector<float> obs_;                   // (obs_dim) current observation
   std::vector<float> episode_actions_;       // (episode_step x action_dim), for resume replay
   Rng rng_;

@@ -1,5 +1,7 @@
 #include "experiments/trainer_state.h"
 
+#include <algorithm>
+
 #include "core/error.h"
 
 namespace lagea::experiments {
@@ -8,6 +10,31 @@ namespace {
 constexpr const char* kPrefix = "trainer.";
 
 }  // namespace
+
+void TrainerState::begin_episode(uint64_t seed) {
+  episode_seed = seed;
+  episode_step = 0;
+  episode_return = 0;
+  success_any = success_final = false;
+  episode_updates = 0;
+  episode_losses.fill(0.0);
+  std::fill(episode_stats.begin(), episode_stats.end(), 0.0);
+}
+
+void TrainerState::add_update(const learn::SacStats& s, std::span<const double> stats) {
+  auto& sum = episode_losses;
+  sum[0] += s.critic_loss, sum[1] += s.actor_loss, sum[2] += s.alpha_loss;
+  sum[3] += s.alpha, sum[4] += s.q_mean, sum[5] += s.entropy;
+  for (size_t i = 0; i < stats.size(); ++i) episode_stats[i] += stats[i];
+  ++episode_updates;
+}
+
+void TrainerState::add_eval(const EvalResult& r) {
+  last_eval = r;
+  last_eval_step = step;
+  best_success = std::max(best_success, r.success_final);
+  if (r.success_final >= 1.0 && first_solved_step < 0) first_solved_step = step;
+}
 
 void save_trainer_state(learn::ArchiveWriter& out, TrainerState& state, const Rng& rng,
                         const std::vector<float>& obs, const std::vector<float>& episode_actions) {

@@ -5,12 +5,14 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/rng.h"
 #include "experiments/evaluate.h"
 #include "learn/archive.h"
 #include "learn/replay_buffer.h"
+#include "learn/sac.h"
 
 namespace lagea::experiments {
 
@@ -33,6 +35,13 @@ struct TrainerState {
   int64_t metrics_bytes = 0;  // metrics.csv / eval.csv sizes at the checkpoint: resume cuts back
   int64_t eval_bytes = 0;
   double wall_s = 0;  // wall time of the run up to the checkpoint
+
+  // A new episode from reset seed `seed`: its counters and sums start over.
+  void begin_episode(uint64_t seed);
+  // One update's SAC statistics and method + feedback statistics, summed over the episode.
+  void add_update(const learn::SacStats& sac, std::span<const double> stats);
+  // An evaluation at the current step.
+  void add_eval(const EvalResult& result);
 
   template <class V>
   void visit(V&& v) {

@@ -13,13 +13,13 @@
 namespace lagea::feedback {
 
 struct CriticConfig {
-  double near_m = 0.05;          // the hand is "at the object" within 5 cm (tcp to object)
-  double closed_opening = 0.8;   // opening 1 is open, ~0.3 closed: below 0.8 the gripper closed
-  double moved_m = 0.02;         // the object "moved" once 2 cm from its start (noise is < 1 mm)
-  double on_course_m = 0.05;     // a goal within 5 cm of the object's line of motion is on course
-  int approach_window = 10;      // steps before closing used to measure the approach direction
-  double side_approach_deg = 60; // an approach more than 60 degrees off vertical is from the side
-  double noise = 0.0;            // probability of a wrong code, and separately of wrong frames
+  double near_m = 0.05;
+  double closed_opening = 0.8;
+  double moved_m = 0.02;
+  double on_course_m = 0.05;
+  int approach_window = 10;
+  double side_approach_deg = 60;
+  double noise = 0.0;
 
   template <typename V>
   void visit(V& v) {

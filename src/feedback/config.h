@@ -9,21 +9,21 @@
 namespace lagea::feedback {
 
 struct FeedbackConfig {
-  std::string vlm = "builtin";  // "builtin" or "openai:<base URL, e.g. http://host:8080/v1>"
-  std::string model = "Qwen2.5-VL-3B-Instruct";  // the paper's VLM
-  std::string mode = "structured";  // structured (schema) | freeform (ablation "Feedback Quality")
-  int num_frames = 64;          // frames sent, uniform over the episode (paper/reference: 64)
-  int history = 10;             // K: reflections per task in the prompt's digest (paper: 10)
-  int max_attempts = 10;        // VLM calls per episode on schema violations (reference: 10)
-  double deadline_s = 600;      // no new attempt after this long: a stuck server cannot hold a worker
-  double temperature = 0.5;     // reference sampling temperature
-  int max_tokens = 2048;        // reference generation limit
-  bool json_schema = true;      // send response_format json_schema for constrained decoding
-  bool retry_with_errors = true;  // show the model its violations when asking again
-  int concurrency = 1;          // worker threads: one VLM call at a time keeps a small GPU fed
-  int queue_capacity = 4;       // episodes waiting for feedback before submit() waits
-  double submit_timeout_s = 0.0;  // wait for room in a full queue, then drop (counted)
-  int worker_nice = 10;         // workers yield the CPU to collection and learning (0..19)
+  std::string vlm = "builtin";
+  std::string model = "Qwen2.5-VL-3B-Instruct";
+  std::string mode = "structured";
+  int num_frames = 64;
+  int history = 10;
+  int max_attempts = 10;
+  double deadline_s = 600;
+  double temperature = 0.5;
+  int max_tokens = 2048;
+  bool json_schema = true;
+  bool retry_with_errors = true;
+  int concurrency = 1;
+  int queue_capacity = 4;
+  double submit_timeout_s = 0.0;
+  int worker_nice = 10;
   CriticConfig critic;
   net::HttpConfig http;
 

@@ -16,7 +16,7 @@
 namespace lagea::learn {
 
 struct ReplayConfig {
-  int64_t capacity = 500'000;  // transitions kept (reference code)
+  int64_t capacity = 500'000;
 
   template <class V>
   void visit(V& v) {

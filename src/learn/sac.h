@@ -19,16 +19,16 @@ namespace lagea::learn {
 void set_torch_threads(int threads);
 
 struct SacConfig {
-  int hidden = 256;                   // width of both hidden layers, actor and critics (reference)
-  double actor_lr = 1e-4;             // Adam step size of the actor (reference)
-  double critic_lr = 1e-4;            // Adam step size of the twin critics (reference)
-  double alpha_lr = 1e-4;             // Adam step size of log alpha (reference)
-  double gamma = 0.99;                // discount (reference)
-  double tau = 0.01;                  // Polyak rate of the target critics, every update (reference)
-  double init_log_alpha = 0.0;        // initial log temperature, alpha = 1 (reference)
-  double target_entropy_scale = 0.5;  // target entropy = -scale * |A| = -2 for |A| = 4 (reference)
-  double min_std = 1e-3;  // std = softplus(.) + min_std keeps the Gaussian proper (reference)
-  int batch_size = 256;   // transitions per update (reference)
+  int hidden = 256;
+  double actor_lr = 1e-4;
+  double critic_lr = 1e-4;
+  double alpha_lr = 1e-4;
+  double gamma = 0.99;
+  double tau = 0.01;
+  double init_log_alpha = 0.0;
+  double target_entropy_scale = 0.5;
+  double min_std = 1e-3;
+  int batch_size = 256;
 
   template <class V>
   void visit(V& v) {

@@ -12,14 +12,14 @@
 namespace lagea::net {
 
 struct HttpConfig {
-  double connect_timeout_s = 5.0;   // loopback/LAN servers accept in milliseconds
-  double read_timeout_s = 120.0;    // a 3B VLM can need a minute for 2,048 tokens on a small GPU
-  int max_attempts = 5;             // transport attempts: a restarting server gets ~15 s to recover
-  double backoff_initial_s = 0.5;   // first wait after a 429/5xx/connection error
-  double backoff_multiplier = 2.0;  // exponential backoff
-  double backoff_max_s = 8.0;       // cap per wait, also caps a server's Retry-After
-  int64_t max_response_bytes = 16 << 20;  // a chat reply is kB; stops a runaway body early
-  std::string api_key_env;          // name of the env var holding the API key; empty: no auth
+  double connect_timeout_s = 5.0;
+  double read_timeout_s = 120.0;
+  int max_attempts = 5;
+  double backoff_initial_s = 0.5;
+  double backoff_multiplier = 2.0;
+  double backoff_max_s = 8.0;
+  int64_t max_response_bytes = 16 << 20;
+  std::string api_key_env;
 
   template <typename V>
   void visit(V& v) {

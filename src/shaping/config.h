@@ -9,14 +9,14 @@ namespace lagea::shaping {
 
 // Key frames and per-step weights (paper "Key Frame Generation").
 struct KeyFrameConfig {
-  std::string mode = "saliency";  // how key frames are chosen
-  std::string space = "raw";      // embeddings the goal-similarity curve uses
-  int max_frames = 16;            // M
-  int half_window = 2;            // h of the triangular kernel
-  float floor = 0.25f;            // beta, weight far from any key frame (before normalising)
-  float w_s = 0.5f;               // saliency weight of the proximity z-score
-  float w_v = 0.3f;               // saliency weight of |velocity|
-  float w_a = 0.2f;               // saliency weight of |acceleration|
+  std::string mode = "saliency";
+  std::string space = "raw";
+  int max_frames = 16;
+  int half_window = 2;
+  float floor = 0.25f;
+  float w_s = 0.5f;
+  float w_v = 0.3f;
+  float w_a = 0.2f;
 
   template <class V>
   void visit(V& v) {
@@ -35,11 +35,11 @@ struct KeyFrameConfig {
 
 // Projection heads E_i, E_t, E_f and their one optimiser.
 struct HeadConfig {
-  int hidden = 256;   // Linear(in, hidden) -> ReLU -> Linear(hidden, out)
-  int out = 64;       // shared-space dimension
-  double lr = 1e-4;   // Adam step size
-  bool train = true;  // false: the "no feedback alignment" ablation (heads stay at random init)
-  int every = 1;      // train the heads on every k-th update
+  int hidden = 256;
+  int out = 64;
+  double lr = 1e-4;
+  bool train = true;
+  int every = 1;
 
   template <class V>
   void visit(V& v) {
@@ -53,16 +53,16 @@ struct HeadConfig {
 
 // Alignment losses L_bce, L_nce and the symmetric refinement L_sym.
 struct AlignConfig {
-  double tau_bce = 0.25;           // psi / tau_bce is the BCE logit
-  double tau_nce = 0.07;           // InfoNCE temperature
-  double lambda_bce = 1.0;         // weight of L_bce in L_align
-  double lambda_nce = 1.0;         // weight of L_nce in L_align
-  double u_clip = 3.0;             // per-row weights u_t clipped to [0, u_clip]
-  int64_t sym_start_step = 25000;  // L_sym runs from this env step once a success exists
-  double tau_sym = 0.07;           // temperature of L_sym's two cross-entropies
-  double label_smoothing = 0.05;   // L_sym target smoothing
-  double lambda_align = 0.02;      // weight of E||z_t - z_f||^2
-  double lambda_uni = 1e-3;        // weight of the uniformity term
+  double tau_bce = 0.25;
+  double tau_nce = 0.07;
+  double lambda_bce = 1.0;
+  double lambda_nce = 1.0;
+  double u_clip = 3.0;
+  int64_t sym_start_step = 25000;
+  double tau_sym = 0.07;
+  double label_smoothing = 0.05;
+  double lambda_align = 0.02;
+  double lambda_uni = 1e-3;
 
   template <class V>
   void visit(V& v) {
@@ -81,12 +81,12 @@ struct AlignConfig {
 
 // FuRL's ranking losses on cos(z_t, z_y) and its positive/negative embedding store.
 struct RankingConfig {
-  bool enabled = true;         // lagea runs them too (reference); furl always does
-  double margin = 0.1;         // required cosine gap of a ranked pair
-  double goal_margin = 0.25;   // pre-success pair is ranked if raw goal distances differ this much
-  int lag = 10;                // a positive frame must beat the frame this many steps before it
-  int store_capacity = 20000;  // frames kept in each of the positive and negative stores
-  int sample = 256;            // pairs drawn from the stores per update
+  bool enabled = true;
+  double margin = 0.1;
+  double goal_margin = 0.25;
+  int lag = 10;
+  int store_capacity = 20000;
+  int sample = 256;
 
   template <class V>
   void visit(V& v) {
@@ -101,14 +101,14 @@ struct RankingConfig {
 
 // Shaped reward: potentials, deltas, fusion.
 struct RewardConfig {
-  double tau_goal = 0.05;   // goal potential and goal delta slope
-  double tau_f = 0.15;      // feedback delta slope
-  double gamma = 0.99;      // shaping discount
-  double alpha_base = 0.5;  // alpha = clip(alpha_base * agreement, alpha_min, alpha_max)
+  double tau_goal = 0.05;
+  double tau_f = 0.15;
+  double gamma = 0.99;
+  double alpha_base = 0.5;
   double alpha_min = 0.2;
   double alpha_max = 0.95;
-  bool absolute = false;  // ablation: potentials of the next frame instead of deltas
-  bool drop = false;      // ablation "drop all, keep adaptive rho": r~ = 0
+  bool absolute = false;
+  bool drop = false;
 
   template <class V>
   void visit(V& v) {
@@ -125,14 +125,14 @@ struct RewardConfig {
 
 // Adaptive shaping coefficient rho.
 struct RhoConfig {
-  double min = 0.05;              // rho when progress P = 1
-  double max = 0.99;              // rho when P = 0
-  double ema_rate = 0.01;         // success EMA step per episode
-  bool adaptive = true;           // false: ablation "fixed rho"
-  double fixed = 0.5;             // rho when not adaptive
-  bool reference_scaling = true;  // multiply by base and clip the shaping term (reference)
-  double base = 0.25;             // reference's base rho
-  double clip = 0.25;             // reference's clip of the shaping term
+  double min = 0.05;
+  double max = 0.99;
+  double ema_rate = 0.01;
+  bool adaptive = true;
+  double fixed = 0.5;
+  bool reference_scaling = true;
+  double base = 0.25;
+  double clip = 0.25;
 
   template <class V>
   void visit(V& v) {
@@ -149,9 +149,9 @@ struct RhoConfig {
 
 // Relay RL (FuRL): a plain sparse-reward agent takes turns with the main agent.
 struct RelayConfig {
-  std::string freqs = "50,100,150,200";  // relay_freq choices, one drawn per episode
-  double noise_std = 0.2;                // Gaussian action noise of the plain agent
-  int stop_after_positive = 2500;        // relay ends for good after this many success frames
+  std::string freqs = "50,100,150,200";
+  double noise_std = 0.2;
+  int stop_after_positive = 2500;
 
   template <class V>
   void visit(V& v) {
@@ -162,7 +162,7 @@ struct RelayConfig {
 };
 
 struct ShapingConfig {
-  double vlm_scale = 0.05;                   // liv/relay/furl: r = r_task + vlm_scale * cos
+  double vlm_scale = 0.05;
   KeyFrameConfig key_frames;
   HeadConfig heads;
   AlignConfig align;
