@@ -28,7 +28,8 @@ double thread_seconds() {
 }
 
 // What Environment::step does to the simulation, and nothing else.
-void raw_env_step(const mjModel* model, mjData* data, int mocap, const std::array<float, 4>& a) {
+void raw_env_step(const mjModel* model, mjData* data, int mocap, const std::array<float, 4>& a,
+                  int substeps) {
   namespace mw = lagea::tasks::mw;
   for (int i = 0; i < 3; ++i) {
     double& p = data->mocap_pos[3 * mocap + i];
@@ -36,7 +37,7 @@ void raw_env_step(const mjModel* model, mjData* data, int mocap, const std::arra
   }
   data->ctrl[0] = a[3];
   data->ctrl[1] = -a[3];
-  for (int i = 0; i < Environment::kFrameSkip; ++i) mj_step(model, data);
+  for (int i = 0; i < substeps; ++i) mj_step(model, data);
 }
 
 void BM_EnvStepVsRaw(benchmark::State& state, const std::string& task) {
@@ -50,7 +51,7 @@ void BM_EnvStepVsRaw(benchmark::State& state, const std::string& task) {
   int64_t steps = 0;
   std::vector<std::array<float, 4>> actions(kBlock);
   for (auto _ : state) {
-    if (steps > 0 && steps % Environment::kHorizon == 0) env.reset();
+    if (steps > 0 && steps % env.horizon() == 0) env.reset();
     for (auto& a : actions) {
       for (auto& x : a) x = static_cast<float>(rng.uniform(-0.3, 0.3));
     }
@@ -59,7 +60,7 @@ void BM_EnvStepVsRaw(benchmark::State& state, const std::string& task) {
     for (const auto& a : actions) env.step(a);
     env_time += thread_seconds() - start;
     start = thread_seconds();
-    for (const auto& a : actions) raw_env_step(model, raw.get(), mocap, a);
+    for (const auto& a : actions) raw_env_step(model, raw.get(), mocap, a, env.substeps());
     raw_time += thread_seconds() - start;
     steps += kBlock;
   }

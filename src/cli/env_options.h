@@ -17,7 +17,12 @@ inline void add_env_options(CLI::App& sub, env::EnvConfig& config, bool task_req
       ->capture_default_str();
   sub.add_option("--seed", config.seed, "run seed")->capture_default_str();
   sub.add_option("--assets", config.assets,
-                 "Meta-World asset directory for the upstream scenes (default: our scenes)");
+                 "the family's upstream asset directory, e.g. Meta-World's (default: our scenes)");
+}
+
+// Adds --camera; left empty it means the task family's default camera (Meta-World: corner2).
+inline void add_camera_option(CLI::App& sub, std::string& camera, const std::string& what) {
+  sub.add_option("--camera", camera, what + " (default: the task family's, see `lagea tasks`)");
 }
 
 }  // namespace lagea::cli

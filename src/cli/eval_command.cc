@@ -1,4 +1,5 @@
 #include "cli/command.h"
+#include "cli/env_options.h"
 #include "experiments/launch.h"
 
 namespace lagea::cli {
@@ -12,7 +13,7 @@ Command eval_command() {
                 ->capture_default_str();
             auto* ep = sub.add_option("--episodes", *o_episodes,
                                       "episodes (default: the run's eval protocol)");
-            sub.add_option("--camera", a->camera, "camera of the video")->capture_default_str();
+            add_camera_option(sub, a->camera, "camera of the video");
             sub.add_option("--video", a->video, "write the episodes as an animated GIF");
             return [a, ep, o_episodes]() -> nlohmann::json {
               if (*ep) a->episodes = *o_episodes;

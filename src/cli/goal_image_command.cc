@@ -11,8 +11,13 @@
 namespace lagea::cli {
 namespace {
 
+// The camera a goal image of `task` is rendered from: the requested one, else its family's.
+std::string camera_for(const std::string& task, const std::string& requested) {
+  return requested.empty() ? tasks::resolve_task_name(task).family->default_camera : requested;
+}
+
 // `--task all`: one row per variant (fixed with --seed, random with --seed + 1), one column per
-// registered task, in registry order.
+// registered task of every family, in registry order.
 template <typename Options>
 nlohmann::json contact_sheet(const Options& o, int width, int height) {
   std::vector<render::Image> images;
@@ -25,14 +30,15 @@ nlohmann::json contact_sheet(const Options& o, int width, int height) {
       config.seed = o.env.seed + (variant == std::string("random"));
       const auto goal = env::goal_image(config, o.camera, width, height);
       images.push_back(goal.image);
-      steps.push_back({{"task", name}, {"variant", variant}, {"seed", config.seed}, {"step", goal.step}});
+      steps.push_back({{"task", name}, {"variant", variant}, {"seed", config.seed},
+                       {"camera", camera_for(name, o.camera)}, {"step", goal.step}});
       std::cerr << fmt::format("{} {} seed {}: first success at step {}\n", name, variant,
                                config.seed, goal.step);
     }
   }
   render::write_png(env::tile(images, static_cast<int>(tasks::task_names().size())), o.out);
   std::cout << fmt::format("wrote {} ({} goal images)\n", o.out, images.size());
-  return {{"out", o.out}, {"camera", o.camera}, {"images", steps}};
+  return {{"out", o.out}, {"images", steps}};
 }
 
 }  // namespace
@@ -42,13 +48,13 @@ Command goal_image_command() {
           [](CLI::App& sub) {
             struct Options {
               env::EnvConfig env;
-              std::string camera = "corner2";
+              std::string camera;  // "": the family's default
               std::string size = "128x128";
               std::string out = "goal.png";
             };
             auto o = std::make_shared<Options>();
             add_env_options(sub, o->env);  // --task all: contact sheet of every task and variant
-            sub.add_option("--camera", o->camera, "camera name")->capture_default_str();
+            add_camera_option(sub, o->camera, "camera name");
             sub.add_option("--size", o->size, "image size WxH")->capture_default_str();
             sub.add_option("--out", o->out, "PNG file to write")->capture_default_str();
             return [o]() -> nlohmann::json {
@@ -58,7 +64,7 @@ Command goal_image_command() {
               render::write_png(goal.image, o->out);
               std::cout << fmt::format("wrote {} (first success at step {})\n", o->out, goal.step);
               return {{"out", o->out}, {"task", o->env.task}, {"seed", o->env.seed},
-                      {"camera", o->camera}, {"step", goal.step}};
+                      {"camera", camera_for(o->env.task, o->camera)}, {"step", goal.step}};
             };
           }};
 }

@@ -89,7 +89,7 @@ Command probe_encoder_command() {
                 ->capture_default_str();
             sub.add_option("--size", o->probe.size, "rendered frame side in pixels")
                 ->capture_default_str();
-            sub.add_option("--camera", o->probe.camera, "camera name")->capture_default_str();
+            add_camera_option(sub, o->probe.camera, "camera name");
             sub.add_option("--threads", o->threads, "libtorch threads")->capture_default_str();
             sub.add_option("--set", o->sets, "image encoder config override key=value, e.g. "
                                              "pixels.preprocess.size=32");

@@ -48,8 +48,7 @@ Command reflect_command() {
                 ->capture_default_str();
             sub.add_option("--model", o->reflect.feedback.model, "model name for the server")
                 ->capture_default_str();
-            sub.add_option("--camera", o->reflect.camera, "camera of the frames sent")
-                ->capture_default_str();
+            add_camera_option(sub, o->reflect.camera, "camera of the frames sent");
             sub.add_option("--set", o->sets,
                            "feedback config override key=value (repeatable), e.g. mode=freeform, "
                            "http.api_key_env=OPENAI_API_KEY, critic.noise=0.2");

@@ -23,7 +23,7 @@ Command rollout_command() {
             sub.add_option("--episodes", o->rollout.episodes, "episodes (episode i uses seed + i)")
                 ->capture_default_str();
             sub.add_option("--video", o->rollout.video, "write an animated GIF of all episodes");
-            sub.add_option("--camera", o->rollout.camera, "video camera")->capture_default_str();
+            add_camera_option(sub, o->rollout.camera, "video camera");
             return [o]() -> nlohmann::json {
               o->rollout.seed = static_cast<uint64_t>(o->env.seed);
               env::Environment environment(o->env);

@@ -18,14 +18,15 @@ namespace lagea::encoders {
 struct ProbeConfig {
   env::EnvConfig env{.variant = "random"};  // random: each episode seed gives a new layout
   int episodes = 3;                // expert and random episodes each; episode i uses seed + i
-  std::string camera = "corner2";  // the LaGEA/FuRL training camera
+  std::string camera;              // "": the family's default (Meta-World: corner2, LaGEA/FuRL's)
   int size = 84;                   // rendered side: the pixel-RL training resolution
 
   template <class V>
   void visit(V& v) {
     v.section("env", env);
     v("episodes", episodes, "expert and random episodes each; episode i uses seed + i");
-    v("camera", camera, "the LaGEA/FuRL training camera");
+    v("camera", camera,
+      "camera; empty: the task family's default (Meta-World: corner2, the LaGEA/FuRL camera)");
     v("size", size, "rendered frame side: the pixel-RL training resolution");
   }
 };

@@ -9,12 +9,13 @@ namespace lagea::env {
 GoalImage goal_image(const EnvConfig& config, const std::string& camera, int width, int height) {
   Environment env(config);
   Step step = env.reset(static_cast<uint64_t>(config.seed));
-  for (int t = 1; t <= env.horizon(); ++t) {
+  for (int t = 1; t <= env.horizon() && !step.truncated; ++t) {
     step = env.step(env.expert_action());
     if (step.info.success) return {env.render(camera, width, height), t};
   }
-  fail("the expert did not reach success on {} (variant {}, seed {}) within {} steps",
-       env.task().name, env.goal_observable() ? "random" : "fixed", config.seed, env.horizon());
+  fail("the expert did not reach success on {} (variant {}, seed {}) within {} steps{}",
+       env.task().name, env.goal_observable() ? "random" : "fixed", config.seed, env.horizon(),
+       step.diverged ? " (the simulation diverged)" : "");
 }
 
 render::Image tile(const std::vector<render::Image>& images, int columns) {

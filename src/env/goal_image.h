@@ -16,7 +16,8 @@ struct GoalImage {
 };
 
 // Resets an environment built from `config` with its seed and runs the expert until the first
-// success step. Throws lagea::Error if the expert does not succeed within the horizon.
+// success step (`camera` "" = the family's default). Throws lagea::Error if the expert does not
+// succeed within the horizon.
 GoalImage goal_image(const EnvConfig& config, const std::string& camera, int width, int height);
 
 // Tiles equally sized images row-major into one picture, `columns` per row (for contact sheets).

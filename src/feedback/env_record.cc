@@ -2,8 +2,6 @@
 
 #include <algorithm>
 
-#include "tasks/registry.h"
-
 namespace lagea::feedback {
 
 StepState step_state(const env::StepInfo& info) {
@@ -11,18 +9,13 @@ StepState step_state(const env::StepInfo& info) {
           info.finger_opening, info.num_contacts, info.object_grasped, info.success};
 }
 
-EpisodeRecorder::EpisodeRecorder(const env::Environment& environment, int num_frames)
-    : frame_steps_(frame_steps(environment.horizon(), num_frames)) {
-  const auto& task = environment.task();
+EpisodeRecorder::EpisodeRecorder(const tasks::TaskInfo& task, int horizon, int num_frames)
+    : frame_steps_(frame_steps(horizon, num_frames)) {
   record_.task = task.name;
   record_.instruction = task.instruction;
-  // the task's grasp body is only known once bound to a scene: bind a fresh instance
-  auto probe = tasks::make_task(task.name);
-  probe->bind(environment.physics());
-  // reach scenes carry a puck, but the goal is for the hand and nothing needs grasping
-  record_.goal_for_hand = task.name.starts_with("reach");
-  record_.needs_grasp = !record_.goal_for_hand && probe->grasp_body() >= 0;
-  record_.steps.reserve(environment.horizon());
+  record_.goal_for_hand = task.goal_is_for_hand;
+  record_.needs_grasp = task.needs_grasp;
+  record_.steps.reserve(horizon);
 }
 
 bool EpisodeRecorder::wants_frame(int step) const {

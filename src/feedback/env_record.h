@@ -1,6 +1,7 @@
 // Filling an EpisodeRecord from the environment: the one place feedback meets env. The training
 // loop and `lagea reflect` create a recorder at reset and add each step's StepInfo (and, at the
-// sampled steps, the frame).
+// sampled steps, the frame). A recorder needs only the task's info, so a loop that holds an
+// abstract environment can record too.
 #pragma once
 
 #include "env/environment.h"
@@ -12,8 +13,12 @@ StepState step_state(const env::StepInfo& info);
 
 class EpisodeRecorder {
  public:
-  // A record for the environment's task; frames are kept at frame_steps(horizon, num_frames).
-  EpisodeRecorder(const env::Environment& environment, int num_frames);
+  // A record for `task` in episodes of `horizon` steps; frames are kept at
+  // frame_steps(horizon, num_frames).
+  EpisodeRecorder(const tasks::TaskInfo& task, int horizon, int num_frames);
+  // The same for the environment's task and horizon.
+  EpisodeRecorder(const env::Environment& environment, int num_frames)
+      : EpisodeRecorder(environment.task(), environment.horizon(), num_frames) {}
 
   // Whether the frame of env step `step` (0-based, the state after the action) is wanted.
   bool wants_frame(int step) const;

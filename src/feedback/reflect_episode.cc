@@ -31,6 +31,7 @@ Delivery reflect_episode(const ReflectOptions& o) {
     } else {
       recorder.add(step.info);
     }
+    if (step.truncated) break;  // a diverged simulation ends the episode early
   }
   EpisodeRecord record = recorder.take();
   Delivery d{0, record.task, record.instruction, {}};

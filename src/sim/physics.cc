@@ -38,22 +38,26 @@ Physics::Physics(SharedModel model) : model_(std::move(model)), data_(make_data(
 Physics Physics::clone() const {
   Physics copy(model_);
   mj_copyData(copy.data_.get(), model_.get(), data_.get());
+  copy.diverged_ = diverged_;
   return copy;
 }
 
-void Physics::step(int n) {
+bool Physics::step(int n) {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
-  const int before = divergence_count(d);
-  for (int i = 0; i < n; ++i) mj_step(m, d);
-  if (divergence_count(d) != before) {
-    fail("simulation diverged at t={:.4f}s (MuJoCo reported unstable accelerations)", d->time);
+  for (int i = 0; i < n && !diverged_; ++i) {
+    // MuJoCo's own reset on divergence clears the counters and counts the warning again
+    const int before = divergence_count(d);
+    mj_step(m, d);
+    diverged_ = divergence_count(d) != before;
   }
+  return diverged_;
 }
 
 void Physics::forward() { mj_forward(model_.get(), data_.get()); }
 
 void Physics::reset() {
+  diverged_ = false;
   mj_resetData(model_.get(), data_.get());
   mj_forward(model_.get(), data_.get());
 }

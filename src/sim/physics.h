@@ -1,5 +1,6 @@
 // Physics: one mjData over a shared, immutable mjModel; stepping with frame skip, divergence
-// detection, and name look-ups that fail loudly.
+// detection (an outcome, not an error: a policy can drive any scene unstable), and name look-ups
+// that fail loudly.
 #pragma once
 
 #include <array>
@@ -28,9 +29,11 @@ class Physics {
   mjData* data() { return data_.get(); }
   const mjData* data() const { return data_.get(); }
 
-  // Advances n mj_step calls. Throws lagea::Error if the simulation diverged (MuJoCo raised a
-  // bad-qacc/instability warning); the state is then unusable until reset().
-  void step(int n = 1);
+  // Advances up to n mj_step calls, stopping at the first that diverges (MuJoCo raised a
+  // bad-qacc/qvel/qpos warning and reset the state itself); steps nothing once diverged. Returns diverged().
+  bool step(int n = 1);
+  // Whether a step diverged since the last reset(): the state is then meaningless until reset().
+  bool diverged() const { return diverged_; }
   void forward();
   void reset();
 
@@ -57,6 +60,7 @@ class Physics {
  private:
   SharedModel model_;
   DataPtr data_;
+  bool diverged_ = false;
 };
 
 }  // namespace lagea::sim

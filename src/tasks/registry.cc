@@ -3,80 +3,133 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
+#include <mutex>
+
 #include "core/error.h"
 
 namespace lagea::tasks {
 
-// Each task file defines its factory; listing it here registers it (MT10 order).
-std::unique_ptr<Task> make_reach();
-std::unique_ptr<Task> make_push();
-std::unique_ptr<Task> make_pick_place();
-std::unique_ptr<Task> make_door_open();
-std::unique_ptr<Task> make_drawer_open();
-std::unique_ptr<Task> make_drawer_close();
-std::unique_ptr<Task> make_button_press_topdown();
-std::unique_ptr<Task> make_peg_insert_side();
-std::unique_ptr<Task> make_window_open();
-std::unique_ptr<Task> make_window_close();
-
-const std::vector<TaskFactory>& registry() {
-  static const std::vector<TaskFactory> table = {
-      make_reach,
-      make_push,
-      make_pick_place,
-      make_door_open,
-      make_drawer_open,
-      make_drawer_close,
-      make_button_press_topdown,
-      make_peg_insert_side,
-      make_window_open,
-      make_window_close,
-  };
-  return table;
-}
-
-std::vector<std::string> task_names() {
-  std::vector<std::string> names;
-  for (auto factory : registry()) names.push_back(factory()->info().name);
-  return names;
-}
+// Each family's folder defines its spec; listing it here makes it built in.
+Family metaworld_family();
 
 namespace {
 
-bool strip_suffix(std::string& text, std::string_view suffix) {
-  if (text.size() < suffix.size() || text.compare(text.size() - suffix.size(), suffix.size(),
-                                                  suffix) != 0) {
-    return false;
+constexpr Family (*kBuiltin[])() = {
+    metaworld_family,
+};
+
+void validate(const Family& f, const std::vector<std::unique_ptr<const Family>>& known) {
+  if (f.name.empty()) fail("a task family needs a name");
+  if (f.obs_dim < 1 || f.action_dim < 1 || f.horizon < 1 || f.substeps < 1) {
+    fail("family '{}': obs_dim {}, action_dim {}, horizon {} and substeps {} must be >= 1",
+         f.name, f.obs_dim, f.action_dim, f.horizon, f.substeps);
   }
-  text.resize(text.size() - suffix.size());
-  return true;
+  if (f.tasks.empty() || !f.make_embodiment) {
+    fail("family '{}' needs tasks and an embodiment factory", f.name);
+  }
+  if (std::find(f.cameras.begin(), f.cameras.end(), f.default_camera) == f.cameras.end()) {
+    fail("family '{}': default camera '{}' is not in its camera list", f.name, f.default_camera);
+  }
+  for (auto factory : f.tasks) {
+    const auto task = factory();
+    if (task->info().family != f.name) {
+      fail("task '{}' says it belongs to family '{}', not '{}'", task->info().name,
+           task->info().family, f.name);
+    }
+  }
+  for (const auto& other : known) {
+    if (other->name == f.name) fail("task family '{}' is already registered", f.name);
+    for (const auto& name : f.task_names()) {
+      const auto taken = other->task_names();
+      if (std::find(taken.begin(), taken.end(), name) != taken.end()) {
+        fail("task '{}' of family '{}' is already a task of family '{}'", name, f.name,
+             other->name);
+      }
+    }
+  }
+}
+
+// The families, built-in first. Registration may happen on any thread.
+class Store {
+ public:
+  Store() {
+    for (auto make : kBuiltin) add(make());
+  }
+  const Family& add(Family family) {
+    std::lock_guard lock(mutex_);
+    validate(family, list_);
+    list_.push_back(std::make_unique<const Family>(std::move(family)));
+    return *list_.back();
+  }
+  std::vector<const Family*> all() {
+    std::lock_guard lock(mutex_);
+    std::vector<const Family*> out;
+    for (const auto& f : list_) out.push_back(f.get());
+    return out;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<const Family>> list_;
+};
+
+Store& store() {
+  static Store s;
+  return s;
+}
+
+std::optional<TaskName> exact_name(const Family& family, std::string_view name) {
+  for (const auto& known : family.task_names()) {
+    if (known == name) return TaskName{known, "", &family};
+  }
+  return std::nullopt;
 }
 
 }  // namespace
 
+std::vector<std::string> Family::task_names() const {
+  std::vector<std::string> names;
+  for (auto factory : tasks) names.push_back(factory()->info().name);
+  return names;
+}
+
+std::vector<const Family*> families() { return store().all(); }
+
+const Family& register_family(Family family) { return store().add(std::move(family)); }
+
+const Family& family(std::string_view name) {
+  std::vector<std::string> names;
+  for (const Family* f : families()) {
+    if (f->name == name) return *f;
+    names.push_back(f->name);
+  }
+  fail("task family '{}' is not known (expected one of: {})", name, fmt::join(names, ", "));
+}
+
+std::vector<std::string> task_names() {
+  std::vector<std::string> names;
+  for (const Family* f : families()) {
+    for (auto& name : f->task_names()) names.push_back(std::move(name));
+  }
+  return names;
+}
+
 TaskName resolve_task_name(std::string_view name) {
-  TaskName out;
-  std::string base(name);
-  if (strip_suffix(base, "-goal-hidden")) out.variant = "fixed";
-  else if (strip_suffix(base, "-goal-observable")) out.variant = "random";
-  if (!strip_suffix(base, "-v2") && !out.variant.empty()) {
-    fail("task '{}' is not known: a -goal-hidden/-goal-observable name needs -v2 before it", name);
+  for (const Family* f : families()) {
+    auto resolved = f->resolve ? f->resolve(*f, name) : exact_name(*f, name);
+    if (resolved) return *resolved;
   }
-  out.task = base + "-v2";
-  const auto names = task_names();
-  for (const auto& known : names) {
-    if (known == out.task) return out;
-  }
-  fail("task '{}' is not known (expected one of: {})", name, fmt::join(names, ", "));
+  fail("task '{}' is not known (expected one of: {})", name, fmt::join(task_names(), ", "));
 }
 
 std::unique_ptr<Task> make_task(std::string_view name) {
-  const std::string task = resolve_task_name(name).task;
-  for (auto factory : registry()) {
+  const TaskName resolved = resolve_task_name(name);
+  for (auto factory : resolved.family->tasks) {
     auto made = factory();
-    if (made->info().name == task) return made;
+    if (made->info().name == resolved.task) return made;
   }
-  LAGEA_CHECK(false);  // resolve_task_name only returns registered names
+  LAGEA_CHECK(false);  // resolvers only return their family's tasks
   return nullptr;
 }
 

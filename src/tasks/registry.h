@@ -1,4 +1,5 @@
-// The explicit list of tasks (one line per task in registry.cc) and name resolution.
+// The explicit list of task families (one line per built-in family in registry.cc, more at run
+// time through register_family) and name resolution across them.
 #pragma once
 
 #include <memory>
@@ -6,23 +7,24 @@
 #include <string_view>
 #include <vector>
 
-#include "tasks/task.h"
+#include "tasks/family.h"
 
 namespace lagea::tasks {
 
-using TaskFactory = std::unique_ptr<Task> (*)();
+// Every family: the built-in ones in registry order, then those registered at run time. The
+// pointers stay valid for the life of the process.
+std::vector<const Family*> families();
+// Adds a family (tests, users' extensions). Throws lagea::Error for an incomplete spec, a task
+// that does not name this family in its info, or a family or task name already taken.
+const Family& register_family(Family family);
+// Throws lagea::Error listing the known families.
+const Family& family(std::string_view name);
 
-// Every registered task, in MT10 order.
-const std::vector<TaskFactory>& registry();
-// Upstream names of all registered tasks ("reach-v2", ...).
+// Canonical names of all tasks of all families ("reach-v2", ...).
 std::vector<std::string> task_names();
-
-// Resolves "reach", "reach-v2", "reach-v2-goal-hidden" or "reach-v2-goal-observable".
-struct TaskName {
-  std::string task;     // upstream name, "reach-v2"
-  std::string variant;  // "fixed" or "random" when the name carried a suffix, else ""
-};
-// Throws lagea::Error listing the known tasks when `name` is not one of them.
+// Resolves a user's name through the families (Meta-World: "reach", "reach-v2",
+// "reach-v2-goal-hidden", "reach-v2-goal-observable"). Throws lagea::Error listing the known
+// tasks when no family knows `name`.
 TaskName resolve_task_name(std::string_view name);
 std::unique_ptr<Task> make_task(std::string_view name);
 

@@ -1,17 +1,11 @@
-// The task contract (Meta-World MT10 style). A task is one small class in one file plus one line
-// in tasks/registry.cc. It is written once against named scene elements that both our scenes
-// (scenes/metaworld/) and the upstream Meta-World scenes (<assets>/sawyer_xyz/) provide:
-//   body `hand`, mocap body `mocap`, bodies `rightpad`/`leftpad`, bodies `rightclaw`/`leftclaw`,
-//   joints `r_close`/`l_close` driven by two position actuators, and the task's object/goal names
-//   as spelled in the upstream XML (e.g. body `obj`, site `goal`, site `hole`).
+// The task contract. A task is one small class in one file of its family's folder plus one line
+// in that family's task list (e.g. src/tasks/metaworld/family.cc). It is written against named
+// scene elements and its family's embodiment (hand, tcp, finger opening, grasp), never against a
+// robot class. A Meta-World task works on both our scenes (scenes/metaworld/) and the upstream
+// ones (<assets>/sawyer_xyz/), which name the elements the same way (docs/tasks.md).
 //
-// Adding a task:
-//   1. src/tasks/metaworld/<name>.cc: a class deriving from Task and a factory
-//      `std::unique_ptr<Task> make_<name>()` in namespace lagea::tasks.
-//   2. src/tasks/registry.cc: declare the factory and add it to the table.
-//   3. scenes/metaworld/<scene>.xml including common/base.xml and common/gripper.xml.
-//   4. tests/tasks/: a hand-placed success case (the registry-wide tests demand one).
-// A task keeps no reference to the physics: every call receives the episode's Scene.
+// Adding a task: docs/tasks.md, "Adding a task". A task keeps no reference to the physics: every
+// call receives the episode's Scene.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -19,30 +13,24 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/rng.h"
 #include "sim/physics.h"
-#include "tasks/gripper.h"
+#include "tasks/embodiment.h"
 
 namespace lagea::tasks {
 
-using Vec3 = std::array<double, 3>;
-
-// How the object quaternion fills observation slots 7:11 (Meta-World differs per task).
-enum class QuatOrder {
-  kXyzw,  // reach, push, pick-place, door, peg
-  kWxyz,  // drawer-open, button
-  kZero,  // drawer-close, window tasks
-};
-
 // What a task is, independent of any episode.
 struct TaskInfo {
-  std::string name;            // upstream name, e.g. "reach-v2"
+  std::string name;            // the family's canonical name, e.g. "reach-v2"
+  std::string family;          // the family that lists it, e.g. "metaworld"
   std::string instruction;     // the LaGEA text instruction
-  std::string scene;           // our scene, relative to scenes/, e.g. "metaworld/reach.xml"
-  std::string upstream_scene;  // file in <assets>/sawyer_xyz/, e.g. "sawyer_reach_v2.xml"
-  Vec3 hand_init_pos{};        // where the hand is driven at reset
-  QuatOrder quat_order = QuatOrder::kXyzw;
+  std::string scene;           // our scene, relative to scenes/ (or absolute)
+  std::string upstream_scene;  // file in <assets>/<family upstream_dir>/; "" if there is none
+  Vec3 hand_init_pos{};        // where the embodiment puts the hand at reset
+  bool goal_is_for_hand = false;  // the goal is where the hand must go (reach), not an object
+  bool needs_grasp = false;       // success needs the hand on an object (push, pick-place, peg)
 };
 
 // One episode's sampled configuration (upstream ranges). The meaning of `object` and `extra` is
@@ -59,11 +47,12 @@ struct Configuration {
 struct Scene {
   mjModel* model;
   sim::Physics* physics;
-  const Gripper* gripper;
+  const Embodiment* embodiment;
 };
 
-// One expert action: mocap delta in [-1, 1]^3 (x 1 cm per step) and gripper command (+1 closes).
-using Action = std::array<float, 4>;
+// One expert action in the family's action space (action_dim values; Meta-World: mocap delta in
+// [-1, 1]^3, x 1 cm per step, and a gripper command, +1 closes).
+using Action = std::vector<float>;
 
 class Task {
  public:
@@ -80,7 +69,8 @@ class Task {
   // is the `hole` site once the box is placed).
   virtual void place(Scene& scene, Configuration& config) const = 0;
 
-  // Observation slots 4:7 and 7:11 (quaternion already in the task's QuatOrder).
+  // The task object's position, and its orientation as the family's observation shows it
+  // (Meta-World: in the task's upstream order, xyzw or wxyz, or zeros where upstream shows none).
   virtual Vec3 object_pos(const Scene& scene) const = 0;
   virtual std::array<double, 4> object_quat(const Scene& scene) const = 0;
   // Body whose contacts with both finger pads count as a grasp (-1: nothing to grasp).

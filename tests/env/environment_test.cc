@@ -107,7 +107,9 @@ TEST_P(EnvTest, ObservationLayout) {
   for (int i = 11; i < 18; ++i) EXPECT_EQ(s.obs[i], 0.0f) << "slot " << i;
   double qnorm = 0;
   for (int i = 7; i < 11; ++i) qnorm += s.obs[i] * s.obs[i];
-  if (env.task().quat_order == tasks::QuatOrder::kZero) {
+  // upstream leaves the quaternion slots zero on these tasks
+  const std::string name = env.task().name;
+  if (name == "drawer-close-v2" || name == "window-open-v2" || name == "window-close-v2") {
     EXPECT_EQ(qnorm, 0.0);
   } else {
     EXPECT_NEAR(qnorm, 1.0, 1e-4);
@@ -168,7 +170,7 @@ TEST(EnvReward, DenseReachRewardGrowsTowardTheGoal) {
   double first = env.step(env.expert_action()).reward, last = first;
   for (int t = 0; t < 60; ++t) last = env.step(env.expert_action()).reward;
   EXPECT_GT(last, first);
-  EXPECT_LE(last, Environment::kDenseRewardScale);
+  EXPECT_LE(last, env.family().dense_reward_scale);
 }
 
 TEST_P(EnvTest, DenseRewardIsBoundedAndOneAtSuccess) {
@@ -178,8 +180,8 @@ TEST_P(EnvTest, DenseRewardIsBoundedAndOneAtSuccess) {
   for (int t = 0; t < env.horizon() && !succeeded; ++t) {
     const Step s = env.step(env.expert_action());
     EXPECT_GE(s.reward, 0.0);
-    EXPECT_LE(s.reward, Environment::kDenseRewardScale);
-    if (s.info.success) EXPECT_EQ(s.reward, Environment::kDenseRewardScale);
+    EXPECT_LE(s.reward, env.family().dense_reward_scale);
+    if (s.info.success) EXPECT_EQ(s.reward, env.family().dense_reward_scale);
     succeeded = s.info.success;
   }
   EXPECT_TRUE(succeeded);

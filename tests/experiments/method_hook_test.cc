@@ -18,13 +18,14 @@
 #include "learn/sac.h"
 #include "run_columns.h"
 #include "shaping/key_frames.h"
+#include "tasks/registry.h"
 
 namespace lagea::experiments {
 namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kHorizon = env::Environment::kHorizon;
+const int kHorizon = tasks::family("metaworld").horizon;
 
 // Tiny frames (16 px rendered, 8 px embedded: 192-D, the hash text width too, so liv's
 // image-text cosine is defined), tiny networks and stores.
@@ -413,7 +414,8 @@ TrainResult train_tiny(const std::string& method, const fs::path& dir, int64_t s
 // vector.
 std::vector<float> agent_parameters(const fs::path& dir, const std::string& prefix = "agent.") {
   RunConfig c = tiny_config("sac");
-  learn::Sac sac(c.sac, env::Environment::kObsDim, env::Environment::kActionDim, 0);
+  const tasks::Family& mw = tasks::family("metaworld");
+  learn::Sac sac(c.sac, mw.obs_dim, mw.action_dim, 0);
   sac.restore(learn::ArchiveReader(RunDir{dir}.latest_checkpoint().string()), prefix);
   return sac.parameters();
 }

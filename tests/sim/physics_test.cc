@@ -61,8 +61,16 @@ TEST(PhysicsTest, MissingNamesFailLoudly) {
 
 TEST(PhysicsTest, DivergenceIsReportedNotIgnored) {
   auto physics = Physics::from_xml(test::kTwoCameraScene);
+  EXPECT_FALSE(physics.step(5));
   physics.data()->qvel[0] = 1e30;  // an impossible velocity makes MuJoCo flag bad qacc/qvel
-  EXPECT_THROW(physics.step(5), Error);
+  EXPECT_TRUE(physics.step(5));
+  EXPECT_TRUE(physics.diverged());
+  const double stopped = physics.data()->time;
+  EXPECT_TRUE(physics.step(5));  // steps nothing until reset
+  EXPECT_EQ(physics.data()->time, stopped);
+  physics.reset();
+  EXPECT_FALSE(physics.diverged());
+  EXPECT_FALSE(physics.step(5));
 }
 
 TEST(PhysicsTest, CloneSharesModelAndCopiesState) {

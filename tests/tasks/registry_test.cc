@@ -1,5 +1,5 @@
-// The registry: every task is reachable under all accepted spellings; unknown names are clear
-// errors that list the known tasks.
+// The registry: Meta-World is the built-in family, every task is reachable under all accepted
+// spellings; unknown names and incomplete families are clear errors.
 #include <gtest/gtest.h>
 
 #include "core/error.h"
@@ -43,14 +43,54 @@ TEST(Registry, UnknownNameListsKnownTasks) {
 }
 
 TEST(Registry, InfoIsComplete) {
-  for (auto factory : registry()) {
+  for (auto factory : family("metaworld").tasks) {
     const auto task = factory();
     const auto& info = task->info();
+    EXPECT_EQ(info.family, "metaworld") << info.name;
     EXPECT_FALSE(info.instruction.empty()) << info.name;
     EXPECT_TRUE(info.scene.starts_with("metaworld/")) << info.name;
     EXPECT_TRUE(info.upstream_scene.ends_with(".xml")) << info.name;
     EXPECT_GT(info.hand_init_pos[2], 0.0) << info.name;
   }
+}
+
+TEST(Registry, MetaWorldIsTheBuiltInFamily) {
+  const auto all = families();
+  ASSERT_EQ(all.size(), 1u);
+  const Family& mw = *all[0];
+  EXPECT_EQ(&family("metaworld"), &mw);
+  EXPECT_EQ(mw.obs_dim, 39);
+  EXPECT_EQ(mw.action_dim, 4);
+  EXPECT_EQ(mw.horizon, 500);
+  EXPECT_EQ(mw.substeps, 5);
+  EXPECT_EQ(mw.default_camera, "corner2");
+  EXPECT_EQ(mw.cameras.size(), 6u);
+  EXPECT_EQ(mw.dense_reward_scale, 10.0);
+  EXPECT_EQ(mw.upstream_dir, "sawyer_xyz");
+  EXPECT_EQ(mw.task_names(), task_names());
+  EXPECT_EQ(resolve_task_name("reach").family, &mw);
+  try {
+    family("fetch");
+    FAIL() << "expected lagea::Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("metaworld"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Registry, TraitsSayWhatTheGoalIsFor) {
+  EXPECT_TRUE(make_task("reach")->info().goal_is_for_hand);
+  EXPECT_FALSE(make_task("reach")->info().needs_grasp);
+  EXPECT_TRUE(make_task("pick-place")->info().needs_grasp);
+  EXPECT_FALSE(make_task("door-open")->info().needs_grasp);
+}
+
+TEST(Registry, IncompleteFamiliesAreRefused) {
+  EXPECT_THROW(register_family({.name = "empty"}), Error);
+  Family copy = family("metaworld");
+  EXPECT_THROW(register_family(copy), Error);  // the name is taken
+  copy.name = "metaworld2";
+  EXPECT_THROW(register_family(copy), Error);  // its tasks say they are Meta-World's
+  EXPECT_EQ(families().size(), 1u);
 }
 
 }  // namespace

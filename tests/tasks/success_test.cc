@@ -30,11 +30,13 @@ TEST_P(SuccessTest, HandPlacedStates) {
   std::shared_ptr<mjModel> model(mj_copyModel(nullptr, loaded.get()), sim::ModelDeleter{});
   for (bool satisfy : {true, false}) {
     sim::Physics physics(model);
-    Gripper gripper(physics);
+    const auto robot = resolve_task_name(GetParam()).family->make_embodiment(physics, model.get());
     task->bind(physics);
+    // the traits feedback reads agree with the scene: a task that needs a grasp has a body for it
+    EXPECT_EQ(task->info().needs_grasp, task->grasp_body() >= 0 && !task->info().goal_is_for_hand);
     Rng rng(7);
     Configuration config = task->sample(rng);
-    Scene scene{model.get(), &physics, &gripper};
+    Scene scene{model.get(), &physics, robot.get()};
     task->place(scene, config);
     EXPECT_FALSE(task->success(scene, config)) << "the initial state already succeeds";
     success_case->pose(scene, config, satisfy);

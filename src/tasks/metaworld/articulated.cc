@@ -18,17 +18,16 @@ void set_joint(Scene& scene, int joint, double qpos) {
 
 Action steer(const Scene& scene, const Vec3& tcp_target, float grip) {
   const sim::Physics& p = *scene.physics;
-  const double* m = p.data()->mocap_pos + 3 * scene.gripper->mocap();
-  const Vec3 mocap = {m[0], m[1], m[2]};
+  const Vec3 mocap = scene.embodiment->hand_target(p);
   // Where the mocap must be for the tcp to reach the target: the hand-to-tcp offset stays.
-  const Vec3 offset = sub(scene.gripper->hand(p), scene.gripper->tcp(p));
+  const Vec3 offset = sub(scene.embodiment->hand(p), scene.embodiment->tcp(p));
   Vec3 goal = add(tcp_target, offset);
   for (int i = 0; i < 3; ++i) goal[i] = std::clamp(goal[i], kHandLow[i], kHandHigh[i]);
   return move(mocap, goal, grip, kSteerGain);
 }
 
 Action descend_onto(const Scene& scene, const Vec3& spot, double hover, float grip) {
-  const Vec3 tcp = scene.gripper->tcp(*scene.physics);
+  const Vec3 tcp = scene.embodiment->tcp(*scene.physics);
   const Vec3 above = {spot[0], spot[1], spot[2] + hover};
   if (xy_distance(tcp, above) < kOverTolerance) return steer(scene, spot, grip);
   if (tcp[2] < above[2] - 0.03) return steer(scene, {tcp[0], tcp[1], above[2]}, grip);

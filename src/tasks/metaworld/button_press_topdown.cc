@@ -45,7 +45,7 @@ class ButtonPressTopdown final : public Task {
   // Rise above the box, centre over the button, then push with closed fingers to 1 cm above the
   // goal height (an absolute target: the hand never fights the end stop).
   Action expert(const Scene& scene, const Configuration& config) const override {
-    const Vec3 tcp = scene.gripper->tcp(*scene.physics);
+    const Vec3 tcp = scene.embodiment->tcp(*scene.physics);
     const Vec3 button = object_pos(scene);
     const double hover = button[2] + kPadReach + 0.03;
     if (mw::xy_distance(tcp, button) > 0.01) {
@@ -57,11 +57,11 @@ class ButtonPressTopdown final : public Task {
 
  private:
   TaskInfo info_{.name = "button-press-topdown-v2",
+                 .family = mw::kFamily,
                  .instruction = "Press a button from the top.",
                  .scene = "metaworld/button_press_topdown.xml",
                  .upstream_scene = "sawyer_button_press_topdown.xml",
-                 .hand_init_pos = {0, 0.4, 0.2},
-                 .quat_order = QuatOrder::kWxyz};
+                 .hand_init_pos = {0, 0.4, 0.2}};
   int box_ = -1, button_ = -1, hole_ = -1;
 };
 

@@ -25,7 +25,7 @@ void set_site_position(Scene& scene, int site, const Vec3& pos) {
 }
 
 Action move(const Vec3& from, const Vec3& to, float grip, double gain) {
-  Action a{};
+  Action a(4);
   for (int i = 0; i < 3; ++i) {
     a[i] = static_cast<float>(std::clamp(gain * (to[i] - from[i]), -1.0, 1.0));
   }

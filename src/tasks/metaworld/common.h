@@ -41,6 +41,9 @@ void set_site_position(Scene& scene, int site, const Vec3& pos);
 // the gripper command (+1 closes).
 Action move(const Vec3& from, const Vec3& to, float grip, double gain = 10.0);
 
+// The family name every Meta-World TaskInfo carries.
+inline constexpr const char* kFamily = "metaworld";
+
 // The hand-box limits upstream clips the mocap to; experts aim inside them.
 inline constexpr Vec3 kHandLow = {-0.5, 0.40, 0.05};
 inline constexpr Vec3 kHandHigh = {0.5, 1.0, 0.5};

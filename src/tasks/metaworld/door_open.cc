@@ -100,11 +100,11 @@ class DoorOpen final : public Task {
   Action push_inside(const Frame& f, const Scene& scene, double target_angle, double z) const;
 
   TaskInfo info_{.name = "door-open-v2",
+                 .family = mw::kFamily,
                  .instruction = "Open a door with a revolving joint.",
                  .scene = "metaworld/door_open.xml",
                  .upstream_scene = "sawyer_door_pull.xml",
-                 .hand_init_pos = {0, 0.6, 0.2},
-                 .quat_order = QuatOrder::kXyzw};
+                 .hand_init_pos = {0, 0.6, 0.2}};
   int door_ = -1, joint_ = -1, handle_ = -1, goal_site_ = -1;
   double handle_s_ = 0, handle_n_ = 0;
 };
@@ -129,7 +129,7 @@ Action DoorOpen::push_inside(const Frame& f, const Scene& scene, double target_a
 
 Action DoorOpen::expert(const Scene& scene, const Configuration& config) const {
   const Frame f = frame(scene);
-  const Vec3 tcp = scene.gripper->tcp(*scene.physics);
+  const Vec3 tcp = scene.embodiment->tcp(*scene.physics);
   const double z = object_pos(scene)[2];
   const double tn = f.local(tcp)[1];
   // Any probe centre more than its half-width inside the door's mid-plane is on the inside.

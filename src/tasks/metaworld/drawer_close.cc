@@ -16,13 +16,15 @@ class DrawerClose final : public mw::DrawerTask {
  public:
   DrawerClose()
       : DrawerTask({.name = "drawer-close-v2",
+                    .family = mw::kFamily,
                     .instruction = "Push and close a drawer.",
                     .scene = "metaworld/drawer.xml",
                     .upstream_scene = "sawyer_drawer.xml",
-                    .hand_init_pos = {0, 0.6, 0.2},
-                    .quat_order = QuatOrder::kZero},
+                    .hand_init_pos = {0, 0.6, 0.2}},
                    {0.0, -0.16, 0.09}, kStart, 0.05) {}
 
+  // Upstream's drawer-close observation leaves the quaternion slots zero.
+  std::array<double, 4> object_quat(const Scene&) const override { return {}; }
   bool success(const Scene& scene, const Configuration& config) const override {
     return mw::distance(object_pos(scene), config.goal) <= kThreshold;
   }
@@ -31,7 +33,7 @@ class DrawerClose final : public mw::DrawerTask {
   // aiming the handle point at the goal's y, 1 cm past closed (a fixed target, so the end stop is
   // pressed, not chased).
   Action expert(const Scene& scene, const Configuration& config) const override {
-    const Vec3 tcp = scene.gripper->tcp(*scene.physics);
+    const Vec3 tcp = scene.embodiment->tcp(*scene.physics);
     const Vec3 h = handle(scene);
     const Vec3 front = {h[0], h[1] - kFront, h[2]};
     const double ahead = h[1] - tcp[1];

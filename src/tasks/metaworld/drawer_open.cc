@@ -15,11 +15,11 @@ class DrawerOpen final : public mw::DrawerTask {
  public:
   DrawerOpen()
       : DrawerTask({.name = "drawer-open-v2",
+                    .family = mw::kFamily,
                     .instruction = "Open a drawer.",
                     .scene = "metaworld/drawer.xml",
                     .upstream_scene = "sawyer_drawer.xml",
-                    .hand_init_pos = {0, 0.6, 0.2},
-                    .quat_order = QuatOrder::kWxyz},
+                    .hand_init_pos = {0, 0.6, 0.2}},
                    {0.0, -0.36, 0.09}, 0.0, 0.0) {}
 
   bool success(const Scene& scene, const Configuration& config) const override {
@@ -30,7 +30,7 @@ class DrawerOpen final : public mw::DrawerTask {
   // hooks the bar. No grasp, so nothing can slip. The pull target is fixed (past the goal), not
   // relative to the handle: chasing the handle would drag it deep into the soft end stop.
   Action expert(const Scene& scene, const Configuration& config) const override {
-    const Vec3 tcp = scene.gripper->tcp(*scene.physics);
+    const Vec3 tcp = scene.embodiment->tcp(*scene.physics);
     const Vec3 h = handle(scene);
     const Vec3 aim = {h[0], h[1] + kAimY, h[2]};
     const double behind = h[1] - tcp[1];

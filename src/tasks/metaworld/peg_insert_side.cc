@@ -58,11 +58,11 @@ class PegInsertSide final : public Task {
   // Grasp at pegGrasp, lift the head to the hole's height in front of the opening, then push it in.
   Action expert(const Scene& scene, const Configuration& config) const override {
     const sim::Physics& p = *scene.physics;
-    const Vec3 tcp = scene.gripper->tcp(p);
+    const Vec3 tcp = scene.embodiment->tcp(p);
     const Vec3 grasp = object_pos(scene);
     const Vec3 peg = p.body_pos(peg_);
     // Closed on the peg: the pads stop at its 3 cm width, well before fully closed (0.3).
-    const bool held = mw::distance(tcp, grasp) < 0.04 && scene.gripper->opening(p) < 0.6;
+    const bool held = mw::distance(tcp, grasp) < 0.04 && scene.embodiment->opening(p) < 0.6;
     if (!held) return approach(tcp, grasp, peg);
     const Vec3 head = p.site_pos(head_);
     const Vec3 goal = config.goal;
@@ -83,11 +83,12 @@ class PegInsertSide final : public Task {
   }
 
   TaskInfo info_{.name = "peg-insert-side-v2",
+                 .family = mw::kFamily,
                  .instruction = "Insert the peg into the side hole.",
                  .scene = "metaworld/peg_insert_side.xml",
                  .upstream_scene = "sawyer_peg_insertion_side.xml",
                  .hand_init_pos = {0, 0.6, 0.2},
-                 .quat_order = QuatOrder::kXyzw};
+                 .needs_grasp = true};
   int peg_ = -1, joint_ = -1, box_ = -1, head_ = -1, grasp_ = -1, goal_site_ = -1;
 };
 

@@ -8,11 +8,12 @@ class PickPlace final : public mw::PuckTask {
  public:
   PickPlace()
       : PuckTask({.name = "pick-place-v2",
+                  .family = mw::kFamily,
                   .instruction = "Pick up the puck and place it at the target.",
                   .scene = "metaworld/pick_place.xml",
                   .upstream_scene = "sawyer_pick_place_v2.xml",
                   .hand_init_pos = {0, 0.6, 0.2},
-                  .quat_order = QuatOrder::kXyzw},
+                  .needs_grasp = true},
                  {-0.1, 0.8, 0.05}, {0.1, 0.9, 0.3}) {}
 
   bool success(const Scene& scene, const Configuration& config) const override {

@@ -41,18 +41,18 @@ std::array<double, 4> PuckTask::object_quat(const Scene& scene) const {
 double PuckTask::dense_reward(const Scene& scene, const Configuration& config) const {
   if (success(scene, config)) return 1.0;
   const Vec3 obj = object_pos(scene);
-  const double reach = 1.0 - std::tanh(distance(scene.gripper->tcp(*scene.physics), obj) / 0.1);
+  const double reach = 1.0 - std::tanh(distance(scene.embodiment->tcp(*scene.physics), obj) / 0.1);
   const double place = 1.0 - std::tanh(distance(obj, config.goal) / 0.1);
   return 0.5 * reach + 0.5 * place;
 }
 
 Action PuckTask::carry_expert(const Scene& scene, const Configuration& config) const {
   const sim::Physics& p = *scene.physics;
-  const Vec3 tcp = scene.gripper->tcp(p);
+  const Vec3 tcp = scene.embodiment->tcp(p);
   const Vec3 obj = object_pos(scene);
   // Closed on the puck: the pads stop at its 4 cm width (opening ~0.5; empty and closed: 0.3).
-  const bool held = scene.gripper->grasps(p, obj_) ||
-                    (scene.gripper->opening(p) < 0.65 && distance(tcp, obj) < 0.04);
+  const bool held = scene.embodiment->grasps(p, obj_) ||
+                    (scene.embodiment->opening(p) < 0.65 && distance(tcp, obj) < 0.04);
   if (held) return move(obj, config.goal, kCarryGrip);
   // The pads reach 4.5 cm below the tcp: at the lowest hand height they cover the puck.
   const bool above = xy_distance(tcp, obj) < 0.015;

@@ -8,11 +8,12 @@ class Push final : public mw::PuckTask {
  public:
   Push()
       : PuckTask({.name = "push-v2",
+                  .family = mw::kFamily,
                   .instruction = "Push the puck to the target position.",
                   .scene = "metaworld/push.xml",
                   .upstream_scene = "sawyer_push_v2.xml",
                   .hand_init_pos = {0, 0.6, 0.2},
-                  .quat_order = QuatOrder::kXyzw},
+                  .needs_grasp = true},
                  {-0.1, 0.8, 0.01}, {0.1, 0.9, 0.02}) {}
 
   // Upstream puts the goal at the puck's height.

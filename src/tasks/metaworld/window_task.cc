@@ -43,7 +43,7 @@ bool WindowTask::success(const Scene& scene, const Configuration& config) const 
 
 Action WindowTask::expert(const Scene& scene, const Configuration& config) const {
   const double dir = spec_.direction;
-  const Vec3 tcp = scene.gripper->tcp(*scene.physics);
+  const Vec3 tcp = scene.embodiment->tcp(*scene.physics);
   const Vec3 site = object_pos(scene);
   const double bar_x = site[0] + dir * kSiteToBar;
   // The push target is fixed by the goal, not the handle: chasing the handle would drive the pane

@@ -25,6 +25,7 @@ class WindowTask : public Task {
   Configuration sample(Rng& rng) const override;
   void place(Scene& scene, Configuration& config) const override;
   Vec3 object_pos(const Scene& scene) const override;
+  // Upstream's window observations leave the quaternion slots zero.
   std::array<double, 4> object_quat(const Scene&) const override { return {}; }
   bool success(const Scene& scene, const Configuration& config) const override;
   // Closed fingers as a probe: come in from the front beside the bar, on the side away from the

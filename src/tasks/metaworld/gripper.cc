@@ -1,11 +1,11 @@
-#include "tasks/gripper.h"
+#include "tasks/metaworld/gripper.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
 
-namespace lagea::tasks {
+namespace lagea::tasks::mw {
 namespace {
 
 double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
@@ -77,4 +77,4 @@ bool Gripper::grasps(const sim::Physics& physics, int body) const {
   return body >= 0 && touches(physics, right_pad_, body) && touches(physics, left_pad_, body);
 }
 
-}  // namespace lagea::tasks
+}  // namespace lagea::tasks::mw

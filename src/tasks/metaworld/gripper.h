@@ -1,13 +1,13 @@
 // The floating two-finger gripper every Meta-World scene has (ours: primitives; upstream: the
-// Sawyer arm's hand), found by the upstream names. Reads the privileged state tasks and the
-// environment need: hand, tool centre point, finger opening, pad contacts.
+// Sawyer arm's hand), found by the upstream names. Reads the privileged state the Sawyer
+// embodiment answers with: hand, tool centre point, finger opening, pad contacts.
 #pragma once
 
 #include <array>
 
 #include "sim/physics.h"
 
-namespace lagea::tasks {
+namespace lagea::tasks::mw {
 
 class Gripper {
  public:
@@ -23,7 +23,6 @@ class Gripper {
   // Whether both pads touch a geom of `body` (-1: never).
   bool grasps(const sim::Physics& physics, int body) const;
 
-  int hand_body() const { return hand_; }
   int mocap() const { return mocap_; }  // index into mjData::mocap_pos
   int weld() const { return weld_; }    // equality id of the hand-mocap weld
   int right_actuator() const { return right_act_; }
@@ -39,4 +38,4 @@ class Gripper {
   int right_act_, left_act_;
 };
 
-}  // namespace lagea::tasks
+}  // namespace lagea::tasks::mw
