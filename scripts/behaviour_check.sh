@@ -6,7 +6,8 @@
 # Runs: sac, furl and lagea on reach and drawer-open (fixed goal), seed 0, 3,000 steps with a
 # 1,000-step warm-up, evaluated every 1,500 steps. Compared: every value of every column except
 # the wall-clock ones (sps, wall_s), as printed text. A column only the recorded run has must be
-# empty or NaN in every row there (a method that stopped declaring a column it never reported).
+# empty or NaN in every row there (a method that stopped declaring a column it never reported);
+# a column only the new run has must be 0 in every row (a new counter that never counted).
 # LAGEA=path picks the binary (default ./build/lagea).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -38,8 +39,9 @@ problems = []
 if len(old) != len(new): problems.append(f"{len(old)} rows recorded, {len(new)} now")
 old_cols = list(old[0].keys()) if old else []
 new_cols = list(new[0].keys()) if new else []
-for c in new_cols:
-    if c not in old_cols: problems.append(f"new column '{c}'")
+added = [c for c in new_cols if c not in old_cols]
+for c in added:  # a new counter that stayed zero (e.g. diverged) changes no behaviour
+    if not all(r[c] in ("0", "0.0") for r in new): problems.append(f"new column '{c}' with values")
 for c in old_cols:
     if c in new_cols or c in clock: continue
     if not all(empty(r[c]) for r in old): problems.append(f"column '{c}' with values is gone")
@@ -52,7 +54,8 @@ if problems:
     print(f"DIFFERENT {name}: " + "; ".join(problems[:8]))
     sys.exit(1)
 dropped = [c for c in old_cols if c not in new_cols]
-print(f"same      {name} ({len(new)} rows" + (f"; dropped all-empty: {', '.join(dropped)}" if dropped else "") + ")")
+extra = (f"; dropped all-empty: {', '.join(dropped)}" if dropped else "") + (f"; added all-zero: {', '.join(added)}" if added else "")
+print(f"same      {name} ({len(new)} rows{extra})")
 PY
     done
   done

@@ -2,6 +2,7 @@
 
 #include "core/config.h"
 #include "core/error.h"
+#include "tasks/registry.h"
 
 #include <cctype>
 #include <map>
@@ -59,6 +60,7 @@ void validate(const RunConfig& c) {
   if (c.train.warmup < 0) fail("config key 'train.warmup': {} must be >= 0", c.train.warmup);
   if (c.env.seed < 0) fail("config key 'env.seed': {} must be >= 0", c.env.seed);
   c.delivery.validate();
+  tasks::resolve_task_name(c.env.task);  // an unknown task fails here, naming the known ones
   // one source of the task reward: the shaping methods define theirs from the success flag
   if (c.env.reward == "dense" && c.train.method != "sac") {
     fail(

@@ -6,8 +6,8 @@
 namespace lagea::experiments {
 namespace {
 
-const std::vector<std::string> kEpisodeColumns = {"step", "episode", "return", "success",
-                                                  "success_any", "length"};
+const std::vector<std::string> kEpisodeColumns = {"step",        "episode", "return",  "success",
+                                                  "success_any", "length",  "diverged"};
 // The means of learn::SacStats, in TrainerState::episode_losses order.
 const std::vector<std::string> kSacColumns = {"critic_loss", "actor_loss", "alpha_loss",
                                               "alpha",       "q",          "entropy"};
@@ -34,7 +34,7 @@ void RunLogs::episode(const TrainerState& s, double seconds) {
   double n = std::max<int64_t>(s.episode_updates, 1);
   std::vector<double> row = {double(s.step),        double(s.episode), s.episode_return,
                              double(s.success_final), double(s.success_any),
-                             double(s.episode_step)};
+                             double(s.episode_step),  double(s.diverged)};
   for (double sum : s.episode_losses) row.push_back(s.episode_updates ? sum / n : NAN);
   row.push_back(s.episode_step / std::max(seconds, 1e-9));
   for (double sum : s.episode_stats) row.push_back(s.episode_updates ? sum / n : NAN);

@@ -8,7 +8,7 @@ namespace {
 
 EnvStep convert(env::Step&& s) {
   return {std::move(s.obs), static_cast<float>(s.reward), s.terminated, s.truncated,
-          s.info.success, s.info};
+          s.diverged,       s.info.success,                 s.info};
 }
 
 class TaskEnv final : public TrainEnv {
@@ -21,7 +21,7 @@ class TaskEnv final : public TrainEnv {
   bool fixed_goal() const override { return !env_.goal_observable(); }
 
   std::string instruction() const override { return env_.task().instruction; }
-  std::string default_camera() const override { return "corner2"; }
+  std::string default_camera() const override { return env_.default_camera(); }
   render::Image render(const std::string& camera, int width, int height) override {
     return env_.render(camera, width, height);
   }

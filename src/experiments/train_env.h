@@ -21,7 +21,8 @@ struct EnvStep {
   std::vector<float> obs;   // (obs_dim)
   float reward = 0;         // what the environment pays (sparse success - 1, or dense)
   bool terminated = false;  // true terminal state: no bootstrap
-  bool truncated = false;   // time limit: bootstrap, new episode
+  bool truncated = false;   // time limit (or divergence): bootstrap, new episode
+  bool diverged = false;    // the simulation diverged: the episode ends (truncated), run goes on
   bool success = false;     // the task's success test after this step
   env::StepInfo info;       // privileged state for feedback (task environments, else default)
 };

@@ -1,5 +1,6 @@
 #include "experiments/trainer.h"
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -171,6 +172,7 @@ class Trainer {
     state_.episode_return += s.reward;
     state_.success_any = state_.success_any || s.success;
     state_.success_final = s.success;
+    state_.diverged = s.diverged;
     ++state_.episode_step;
     ++state_.step;
   }
@@ -189,6 +191,7 @@ class Trainer {
 
   // ------------------------------------------------------------------ episodes
   void end_episode() {
+    if (state_.diverged) warn_divergence();
     EpisodeRows rows{state_.episode, state_.episode_first_row, state_.episode_step};
     if (feedback_) {
       feedback_->end_episode(rows, frames_->episode(), buffer_);  // key frames + reflection
@@ -209,6 +212,14 @@ class Trainer {
     if (feedback_) feedback_->reset();
     agents_.begin_episode();
     episode_start_ = Clock::now();
+  }
+
+  // A diverged simulation ends its episode (truncated, counted), not the run.
+  void warn_divergence() {
+    ++state_.diverged_episodes;
+    fmt::print(stderr, "lagea: warning: the simulation diverged at step {} (episode {}): the "
+               "episode ends, training goes on ({} so far)\n", state_.step, state_.episode,
+               state_.diverged_episodes);
   }
 
   // ------------------------------------------------------------------ evaluation
@@ -260,8 +271,10 @@ class Trainer {
   }
 
   TrainResult result_of(bool interrupted) const {
-    return {dir_.root, state_.step,      resumed_from_,       state_.episode,          interrupted,
-            wall_s(),  state_.last_eval, state_.best_success, state_.first_solved_step};
+    return {dir_.root,        state_.step,         resumed_from_,
+            state_.episode,   interrupted,         wall_s(),
+            state_.last_eval, state_.best_success, state_.first_solved_step,
+            state_.diverged_episodes};
   }
 
   TrainOptions& options_;
@@ -317,6 +330,7 @@ std::string summary_json(const TrainResult& r, const RunConfig& c) {
       {"eval_return", r.last_eval.mean_return},
       {"best_eval_success", r.best_success},
       {"first_solved_step", r.first_solved_step},
+      {"diverged_episodes", r.diverged_episodes},
   };
   return j.dump(2) + "\n";
 }

@@ -38,6 +38,7 @@ struct TrainResult {
   EvalResult last_eval;
   double best_success = 0;         // best eval success_final
   int64_t first_solved_step = -1;  // first eval with success_final = 1, -1 if none
+  int64_t diverged_episodes = 0;   // episodes the simulation's divergence ended
 };
 
 // Runs (or resumes) training to config.train.steps; writes every run-dir file.

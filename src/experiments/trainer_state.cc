@@ -15,7 +15,7 @@ void TrainerState::begin_episode(uint64_t seed) {
   episode_seed = seed;
   episode_step = 0;
   episode_return = 0;
-  success_any = success_final = false;
+  success_any = success_final = diverged = false;
   episode_updates = 0;
   episode_losses.fill(0.0);
   std::fill(episode_stats.begin(), episode_stats.end(), 0.0);

@@ -25,6 +25,8 @@ struct TrainerState {
   double episode_return = 0;
   bool success_any = false;
   bool success_final = false;  // the success test after its latest step
+  bool diverged = false;       // it ended because the simulation diverged
+  int64_t diverged_episodes = 0;  // over the run
   int64_t episode_updates = 0;
   std::array<double, 6> episode_losses{};  // sums over the episode's updates, metrics.csv order
   std::vector<double> episode_stats;       // (method + feedback stats) sums over its updates
@@ -48,7 +50,8 @@ struct TrainerState {
     v("step", step), v("episode", episode), v("episode_step", episode_step);
     v("episode_first_row", episode_first_row), v("episode_seed", episode_seed);
     v("episode_return", episode_return), v("success_any", success_any);
-    v("success_final", success_final);
+    v("success_final", success_final), v("diverged", diverged);
+    v("diverged_episodes", diverged_episodes);
     v("episode_updates", episode_updates), v("episode_losses", episode_losses);
     v("last_eval", last_eval), v("last_eval_step", last_eval_step);
     v("best_success", best_success), v("first_solved_step", first_solved_step);

@@ -27,12 +27,36 @@ class PointMassEnv final : public TrainEnv {
   EnvStep step(std::span<const float> action) override {
     float r = env_.step(action);
     auto o = env_.obs();
-    return {{o.begin(), o.end()}, r, false, env_.done(), env_.success()};
+    return {.obs = {o.begin(), o.end()},
+            .reward = r,
+            .truncated = env_.done(),
+            .success = env_.success()};
   }
   bool fixed_goal() const override { return false; }
 
  private:
   testing::PointMass env_;
+};
+
+// The point mass, but every third episode's simulation "diverges" at its fifth step.
+class DivergingEnv final : public TrainEnv {
+ public:
+  int obs_dim() const override { return inner_.obs_dim(); }
+  int action_dim() const override { return inner_.action_dim(); }
+  EnvStep reset(uint64_t seed) override {
+    ++episodes_, steps_ = 0;
+    return inner_.reset(seed);
+  }
+  EnvStep step(std::span<const float> action) override {
+    EnvStep s = inner_.step(action);
+    if (++steps_ == 5 && episodes_ % 3 == 0) s.diverged = s.truncated = true;
+    return s;
+  }
+  bool fixed_goal() const override { return false; }
+
+ private:
+  PointMassEnv inner_;
+  int episodes_ = 0, steps_ = 0;
 };
 
 // Tiny networks and batches so hundreds of updates take about a second.
@@ -103,6 +127,28 @@ TEST_F(TrainerTest, ResumeContinuesBitIdentically) {
             deterministic_columns(RunDir{split}.metrics()));
   EXPECT_EQ(deterministic_columns(RunDir{straight}.eval()),
             deterministic_columns(RunDir{split}.eval()));
+}
+
+// A divergence ends its episode, is counted in metrics.csv and summary.json, and training goes on.
+TEST_F(TrainerTest, DivergenceEndsTheEpisodeNotTheRun) {
+  TrainOptions o;
+  o.config = tiny_config(250);
+  o.run_dir = root_ / "run";
+  o.out = nullptr;
+  o.make_env = [](const env::EnvConfig&) { return std::make_unique<DivergingEnv>(); };
+  TrainResult r = train(std::move(o));
+  EXPECT_EQ(r.steps, 250);
+  CsvTable metrics = read_csv(RunDir{root_ / "run"}.metrics());
+  int diverged = 0;
+  for (const auto& row : metrics.rows) {
+    bool d = row[metrics.column("diverged")] == 1.0;
+    diverged += d;
+    EXPECT_EQ(row[metrics.column("length")], d ? 5 : 20);
+  }
+  EXPECT_GE(diverged, 3);
+  EXPECT_EQ(r.diverged_episodes, diverged);
+  EXPECT_NE(read_file(RunDir{root_ / "run"}.summary()).find(fmt::format("\"diverged_episodes\": {}", diverged)),
+            std::string::npos);
 }
 
 TEST_F(TrainerTest, RefusesTruncatedCheckpointOnResume) {
