@@ -10,14 +10,21 @@
 namespace lagea {
 
 enum class RngStream : uint64_t {
-  kEnvironment = 0,  // env::Environment: the fixed variant's configuration
-  kLoop = 0,         // the training loop: episode seeds, warm-up actions, batches, relay noise
+  kEnvironment = 0,  // env::Environment: the fixed variant's configuration (and, of an episode
+                     // seed, the episode's draws)
   kSac = 1,          // the main SAC agent's initialisation and sampling
   kEval = 2,         // the evaluation episodes' seed
   kPlainAgent = 3,   // relay RL's plain agent
+  kLoop = 4,         // the training loop: episode seeds, warm-up actions, batches, relay noise
   kMethod = 11,      // the shaping method (heads, stores, relay schedule, key frames)
   kFeedback = 12,    // the reflection backend
 };
+
+// Every stream, for the test that no two share a number.
+constexpr RngStream kAllRngStreams[] = {RngStream::kEnvironment, RngStream::kSac,
+                                        RngStream::kEval,        RngStream::kPlainAgent,
+                                        RngStream::kLoop,        RngStream::kMethod,
+                                        RngStream::kFeedback};
 
 inline Rng stream_rng(int64_t run_seed, RngStream stream) {
   return Rng::derive(static_cast<uint64_t>(run_seed), static_cast<uint64_t>(stream));

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/rng_streams.h"
 #include "render/renderer.h"
 #include "tasks/registry.h"
 
@@ -50,7 +51,7 @@ Environment::Environment(const EnvConfig& config) : config_(config) {
   physics_ = std::make_unique<sim::Physics>(model_);
   embodiment_ = family_->make_embodiment(*physics_, model_.get());
   task_->bind(*physics_);
-  rng_ = Rng::derive(static_cast<uint64_t>(config.seed), 0);
+  rng_ = stream_rng(config.seed, RngStream::kEnvironment);
   // The fixed variant's configuration is the random variant's first one for the same seed.
   if (fixed_) configuration_ = task_->sample(rng_);
 }
@@ -64,7 +65,7 @@ tasks::Scene Environment::scene() const {
 }
 
 Step Environment::reset(std::optional<uint64_t> seed) {
-  if (seed) rng_ = Rng::derive(*seed, 0);
+  if (seed) rng_ = Rng::derive(*seed, static_cast<uint64_t>(RngStream::kEnvironment));
   physics_->reset();
   embodiment_->reset(*physics_, task_->info(), family_->substeps);
   // no action has been taken yet: a scene that diverges here is broken, not a policy's doing
