@@ -36,15 +36,16 @@ void BM_ImageEncoder(benchmark::State& state, const std::string& spec) {
   auto encoder = make_image_encoder({.spec = spec});
   const auto batch = frames(size, kBatch);
   for (auto _ : state) benchmark::DoNotOptimize(encoder->encode(batch));
-  state.counters["frames/s"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) * kBatch, benchmark::Counter::kIsRate);
+  state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()) * kBatch,
+                                                  benchmark::Counter::kIsRate);
   state.counters["dim"] = encoder->dim();
 }
 
 void BM_HashText(benchmark::State& state) {
   auto encoder = make_text_encoder({});
-  std::vector<std::string> texts(kBatch, "The gripper closed before reaching the puck, so it "
-                                         "pushed the puck away from the target.");
+  std::vector<std::string> texts(kBatch,
+                                 "The gripper closed before reaching the puck, so it "
+                                 "pushed the puck away from the target.");
   for (auto _ : state) benchmark::DoNotOptimize(encoder->embed(texts));
   state.counters["texts/s"] = benchmark::Counter(static_cast<double>(state.iterations()) * kBatch,
                                                  benchmark::Counter::kIsRate);

@@ -5,7 +5,6 @@
 // same state with only the mocap/ctrl writes and mj_step, so ratio = raw time / env time is the
 // environment's overhead (goal >= 0.9). Times are this thread's CPU time: the machine is shared.
 #include <benchmark/benchmark.h>
-
 #include <time.h>
 
 #include <algorithm>

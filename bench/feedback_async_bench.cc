@@ -19,7 +19,7 @@ using Clock = std::chrono::steady_clock;
 using namespace lagea;
 
 struct Args {
-  int episodes = 2;  // per round and arm
+  int episodes = 2;      // per round and arm
   double step_ms = 8.0;  // a SAC update at batch 256 on this machine (platform.md)
   double server_delay_s = 2.0;
   int frame_size = 256;
@@ -63,7 +63,8 @@ std::string valid_reply() {
       {"suggested_fix", "Go to the goal."},
       {"confidence", 0.5},
       {"summary", "The robot drifted away from the goal."}};
-  return nlohmann::json{{"choices", {{{"message", {{"role", "assistant"}, {"content", reply.dump()}}}}}}}
+  return nlohmann::json{
+      {"choices", {{{"message", {{"role", "assistant"}, {"content", reply.dump()}}}}}}}
       .dump();
 }
 
@@ -116,10 +117,13 @@ int main(int argc, char** argv) {
   }
   double steps = static_cast<double>(a.rounds) * a.episodes * a.length;
   double off = steps / off_s, on = steps / on_s;
-  fmt::print("{} rounds x {} episodes x {} steps, {:.1f} ms/step, server delay {:.1f} s, 64 frames {}x{}\n",
-             a.rounds, a.episodes, a.length, a.step_ms, a.server_delay_s, a.frame_size, a.frame_size);
-  fmt::print("feedback off: {:.1f} steps/s\nfeedback on:  {:.1f} steps/s ({} delivered, {} failed, "
-             "{} dropped)\nratio on/off: {:.3f} (target >= 0.95)\n",
-             off, on, stats.delivered, stats.failed, stats.dropped, on / off);
+  fmt::print(
+      "{} rounds x {} episodes x {} steps, {:.1f} ms/step, server delay {:.1f} s, 64 frames "
+      "{}x{}\n",
+      a.rounds, a.episodes, a.length, a.step_ms, a.server_delay_s, a.frame_size, a.frame_size);
+  fmt::print(
+      "feedback off: {:.1f} steps/s\nfeedback on:  {:.1f} steps/s ({} delivered, {} failed, "
+      "{} dropped)\nratio on/off: {:.3f} (target >= 0.95)\n",
+      off, on, stats.delivered, stats.failed, stats.dropped, on / off);
   return 0;
 }

@@ -77,9 +77,12 @@ int main(int argc, char** argv) {
   std::vector<char*> rest = {argv[0]};
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
-    if (arg == "--scene" && i + 1 < argc) scene_path = argv[++i];
-    else if (arg == "--camera" && i + 1 < argc) camera = argv[++i];
-    else rest.push_back(argv[i]);
+    if (arg == "--scene" && i + 1 < argc)
+      scene_path = argv[++i];
+    else if (arg == "--camera" && i + 1 < argc)
+      camera = argv[++i];
+    else
+      rest.push_back(argv[i]);
   }
   if (scene_path.empty()) {
     fmt::print(stderr, "no scene found; pass --scene FILE.xml\n");
@@ -93,9 +96,10 @@ int main(int argc, char** argv) {
   double raw = reporter.seconds["BM_RawMjStep"];
   double ours = reporter.seconds["BM_PhysicsStep"];
   if (raw > 0 && ours > 0) {
-    fmt::print("env steps/s (frame skip {}): raw mj_step {:.0f}, sim::Physics {:.0f}, "
-               "ratio ours/raw = {:.3f} (goal >= 0.9)\n",
-               kFrameSkip, 1e9 / raw, 1e9 / ours, raw / ours);
+    fmt::print(
+        "env steps/s (frame skip {}): raw mj_step {:.0f}, sim::Physics {:.0f}, "
+        "ratio ours/raw = {:.3f} (goal >= 0.9)\n",
+        kFrameSkip, 1e9 / raw, 1e9 / ours, raw / ours);
   }
   benchmark::Shutdown();
   return 0;

@@ -9,8 +9,9 @@ namespace lagea::cli {
 
 // Adds --task (required unless `task_required` is false), --variant, --seed and --assets.
 inline void add_env_options(CLI::App& sub, env::EnvConfig& config, bool task_required = true) {
-  auto* task = sub.add_option("--task", config.task,
-                              "task: reach, reach-v2, reach-v2-goal-hidden, ... (see `lagea tasks`)");
+  auto* task =
+      sub.add_option("--task", config.task,
+                     "task: reach, reach-v2, reach-v2-goal-hidden, ... (see `lagea tasks`)");
   if (task_required) task->required();
   sub.add_option("--variant", config.variant, "fixed (goal hidden) or random (goal observable)")
       ->check(CLI::IsMember({"fixed", "random"}))

@@ -30,8 +30,11 @@ nlohmann::json contact_sheet(const Options& o, int width, int height) {
       config.seed = o.env.seed + (variant == std::string("random"));
       const auto goal = env::goal_image(config, o.camera, width, height);
       images.push_back(goal.image);
-      steps.push_back({{"task", name}, {"variant", variant}, {"seed", config.seed},
-                       {"camera", camera_for(name, o.camera)}, {"step", goal.step}});
+      steps.push_back({{"task", name},
+                       {"variant", variant},
+                       {"seed", config.seed},
+                       {"camera", camera_for(name, o.camera)},
+                       {"step", goal.step}});
       std::cerr << fmt::format("{} {} seed {}: first success at step {}\n", name, variant,
                                config.seed, goal.step);
     }
@@ -63,8 +66,11 @@ Command goal_image_command() {
               const auto goal = env::goal_image(o->env, o->camera, width, height);
               render::write_png(goal.image, o->out);
               std::cout << fmt::format("wrote {} (first success at step {})\n", o->out, goal.step);
-              return {{"out", o->out}, {"task", o->env.task}, {"seed", o->env.seed},
-                      {"camera", camera_for(o->env.task, o->camera)}, {"step", goal.step}};
+              return {{"out", o->out},
+                      {"task", o->env.task},
+                      {"seed", o->env.seed},
+                      {"camera", camera_for(o->env.task, o->camera)},
+                      {"step", goal.step}};
             };
           }};
 }

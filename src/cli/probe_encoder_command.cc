@@ -20,9 +20,13 @@ struct ProbeOptions {
 };
 
 nlohmann::json to_json(const encoders::ProbeScore& s) {
-  return {{"spec", s.spec},         {"dim", s.dim}, {"spearman", s.spearman},
-          {"spearman_min", s.spearman_min}, {"auc", s.auc},
-          {"ms_per_frame", s.ms_per_frame}, {"cpu_ms_per_frame", s.cpu_ms_per_frame},
+  return {{"spec", s.spec},
+          {"dim", s.dim},
+          {"spearman", s.spearman},
+          {"spearman_min", s.spearman_min},
+          {"auc", s.auc},
+          {"ms_per_frame", s.ms_per_frame},
+          {"cpu_ms_per_frame", s.cpu_ms_per_frame},
           {"frames", s.frames}};
 }
 
@@ -45,8 +49,11 @@ nlohmann::json probe_task(const ProbeOptions& o, const std::string& task,
                              s.cpu_ms_per_frame);
     scores.push_back(to_json(s));
   }
-  return {{"task", task}, {"variant", config.env.variant}, {"episodes", data.goals.size()},
-          {"skipped", data.skipped}, {"render_ms_per_frame", data.render_ms_per_frame},
+  return {{"task", task},
+          {"variant", config.env.variant},
+          {"episodes", data.goals.size()},
+          {"skipped", data.skipped},
+          {"render_ms_per_frame", data.render_ms_per_frame},
           {"encoders", scores}};
 }
 
@@ -91,8 +98,9 @@ Command probe_encoder_command() {
                 ->capture_default_str();
             add_camera_option(sub, o->probe.camera, "camera name");
             sub.add_option("--threads", o->threads, "libtorch threads")->capture_default_str();
-            sub.add_option("--set", o->sets, "image encoder config override key=value, e.g. "
-                                             "pixels.preprocess.size=32");
+            sub.add_option("--set", o->sets,
+                           "image encoder config override key=value, e.g. "
+                           "pixels.preprocess.size=32");
             sub.footer("--task all probes every registered task.");
             return [o]() -> nlohmann::json {
               encoders::set_torch_threads(o->threads);

@@ -21,8 +21,12 @@ nlohmann::json render_task(const env::EnvConfig& config, const std::string& came
   render::write_png(environment.render(name, width, height), out);
   std::cout << fmt::format("wrote {} ({}x{}, {} seed {}, camera {})\n", out, width, height,
                            environment.task().name, config.seed, name);
-  return {{"out", out}, {"width", width}, {"height", height}, {"camera", name},
-          {"task", environment.task().name}, {"seed", config.seed}};
+  return {{"out", out},
+          {"width", width},
+          {"height", height},
+          {"camera", name},
+          {"task", environment.task().name},
+          {"seed", config.seed}};
 }
 
 std::string first_camera(const sim::Physics& physics) {
@@ -36,8 +40,7 @@ std::string first_camera(const sim::Physics& physics) {
 }  // namespace
 
 Command render_command() {
-  return {"render", "render one frame of a scene from a named camera to a PNG",
-          [](CLI::App& sub) {
+  return {"render", "render one frame of a scene from a named camera to a PNG", [](CLI::App& sub) {
             struct Options {
               std::string scene;
               std::string camera;  // "": the family's default (--task), the first (--scene)
@@ -49,7 +52,8 @@ Command render_command() {
             auto o = std::make_shared<Options>();
             sub.add_option("--scene", o->scene, "MJCF scene file (or use --task)");
             add_env_options(sub, o->env, /*task_required=*/false);
-            add_camera_option(sub, o->camera, "camera name; with --scene: the scene's first camera");
+            add_camera_option(sub, o->camera,
+                              "camera name; with --scene: the scene's first camera");
             sub.add_option("--size", o->size, "image size WxH")->capture_default_str();
             sub.add_option("--out", o->out, "PNG file to write")->capture_default_str();
             sub.add_flag("--fancy", o->fancy, "shadows, reflections and multisampling");
@@ -58,16 +62,20 @@ Command render_command() {
               if (o->scene.empty() == o->env.task.empty()) {
                 fail("give exactly one of --scene FILE.xml or --task NAME");
               }
-              if (!o->env.task.empty()) return render_task(o->env, o->camera, width, height, o->out);
+              if (!o->env.task.empty())
+                return render_task(o->env, o->camera, width, height, o->out);
               auto physics = sim::Physics::from_file(o->scene);
               if (o->camera.empty()) o->camera = first_camera(physics);
               render::Renderer renderer(physics.shared_model(), {.fancy = o->fancy});
               auto image = renderer.render(physics.data(), o->camera, width, height);
               render::write_png(image, o->out);
-              std::cout << fmt::format("wrote {} ({}x{}, camera {}, {} backend)\n", o->out,
-                                       width, height, o->camera, renderer.backend());
-              return {{"out", o->out}, {"width", width}, {"height", height},
-                      {"camera", o->camera}, {"backend", renderer.backend()}};
+              std::cout << fmt::format("wrote {} ({}x{}, camera {}, {} backend)\n", o->out, width,
+                                       height, o->camera, renderer.backend());
+              return {{"out", o->out},
+                      {"width", width},
+                      {"height", height},
+                      {"camera", o->camera},
+                      {"backend", renderer.backend()}};
             };
           }};
 }

@@ -27,8 +27,8 @@ Command rollout_command() {
             return [o]() -> nlohmann::json {
               o->rollout.seed = static_cast<uint64_t>(o->env.seed);
               env::Environment environment(o->env);
-              const auto summary = env::rollout(
-                  environment, o->rollout, [&](int i, const env::EpisodeResult& r) {
+              const auto summary =
+                  env::rollout(environment, o->rollout, [&](int i, const env::EpisodeResult& r) {
                     std::cerr << fmt::format("episode {}/{}: final {} first success {}\n", i + 1,
                                              o->rollout.episodes, r.final_success ? "yes" : "no",
                                              r.first_success);

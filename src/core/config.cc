@@ -1,13 +1,13 @@
 #include "core/config.h"
 
 #include <fmt/format.h>
+#include <toml++/toml.h>
 
 #include <charconv>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <sstream>
-#include <fstream>
-#include <toml++/toml.h>
 
 #include "core/error.h"
 
@@ -57,40 +57,59 @@ std::string format_double(double v) {
 
 void ConfigFieldCollector::operator()(const char* key, bool& field, const char* doc) {
   std::string full = prefix_ + key;
-  fields_.push_back({full, "bool", doc, {},
+  fields_.push_back({full,
+                     "bool",
+                     doc,
+                     {},
                      [&field, full](std::string_view v) {
                        std::string s = unquote(trim(v));
-                       if (s == "true" || s == "1") field = true;
-                       else if (s == "false" || s == "0") field = false;
-                       else fail("config key '{}': '{}' is not a boolean (true|false)", full, s);
+                       if (s == "true" || s == "1")
+                         field = true;
+                       else if (s == "false" || s == "0")
+                         field = false;
+                       else
+                         fail("config key '{}': '{}' is not a boolean (true|false)", full, s);
                      },
                      [&field] { return std::string(field ? "true" : "false"); }});
 }
 
 void ConfigFieldCollector::operator()(const char* key, int& field, const char* doc) {
   std::string full = prefix_ + key;
-  fields_.push_back({full, "int", doc, {},
+  fields_.push_back({full,
+                     "int",
+                     doc,
+                     {},
                      [&field, full](std::string_view v) { field = parse_int<int>(full, trim(v)); },
                      [&field] { return std::to_string(field); }});
 }
 
 void ConfigFieldCollector::operator()(const char* key, int64_t& field, const char* doc) {
   std::string full = prefix_ + key;
-  fields_.push_back({full, "int", doc, {},
-                     [&field, full](std::string_view v) { field = parse_int<int64_t>(full, trim(v)); },
-                     [&field] { return std::to_string(field); }});
+  fields_.push_back(
+      {full,
+       "int",
+       doc,
+       {},
+       [&field, full](std::string_view v) { field = parse_int<int64_t>(full, trim(v)); },
+       [&field] { return std::to_string(field); }});
 }
 
 void ConfigFieldCollector::operator()(const char* key, double& field, const char* doc) {
   std::string full = prefix_ + key;
-  fields_.push_back({full, "float", doc, {},
+  fields_.push_back({full,
+                     "float",
+                     doc,
+                     {},
                      [&field, full](std::string_view v) { field = parse_double(full, trim(v)); },
                      [&field] { return format_double(field); }});
 }
 
 void ConfigFieldCollector::operator()(const char* key, float& field, const char* doc) {
   std::string full = prefix_ + key;
-  fields_.push_back({full, "float", doc, {},
+  fields_.push_back({full,
+                     "float",
+                     doc,
+                     {},
                      [&field, full](std::string_view v) {
                        field = static_cast<float>(parse_double(full, trim(v)));
                      },
@@ -99,7 +118,10 @@ void ConfigFieldCollector::operator()(const char* key, float& field, const char*
 
 void ConfigFieldCollector::operator()(const char* key, std::string& field, const char* doc) {
   std::string full = prefix_ + key;
-  fields_.push_back({full, "string", doc, {},
+  fields_.push_back({full,
+                     "string",
+                     doc,
+                     {},
                      [&field](std::string_view v) { field = unquote(trim(v)); },
                      [&field] { return fmt::format("\"{}\"", field); }});
 }

@@ -22,9 +22,9 @@
 namespace lagea {
 
 struct ConfigField {
-  std::string key;   // dotted path, e.g. "sac.lr"
-  std::string type;  // "bool", "int", "float", "string"
-  std::string doc;   // one-line reason for the default
+  std::string key;                              // dotted path, e.g. "sac.lr"
+  std::string type;                             // "bool", "int", "float", "string"
+  std::string doc;                              // one-line reason for the default
   std::vector<std::string> choices;             // empty: any value of the type
   std::function<void(std::string_view)> parse;  // throws lagea::Error naming key and value
   std::function<std::string()> format;          // current value as TOML literal

@@ -21,10 +21,9 @@ enum class RngStream : uint64_t {
 };
 
 // Every stream, for the test that no two share a number.
-constexpr RngStream kAllRngStreams[] = {RngStream::kEnvironment, RngStream::kSac,
-                                        RngStream::kEval,        RngStream::kPlainAgent,
-                                        RngStream::kLoop,        RngStream::kMethod,
-                                        RngStream::kFeedback};
+constexpr RngStream kAllRngStreams[] = {
+    RngStream::kEnvironment, RngStream::kSac,    RngStream::kEval,    RngStream::kPlainAgent,
+    RngStream::kLoop,        RngStream::kMethod, RngStream::kFeedback};
 
 inline Rng stream_rng(int64_t run_seed, RngStream stream) {
   return Rng::derive(static_cast<uint64_t>(run_seed), static_cast<uint64_t>(stream));

@@ -15,15 +15,15 @@ std::string image_key(const render::Image& image) {
 }
 
 template <typename Item, typename Embed>
-Embeddings EmbeddingCache::lookup(std::span<const Item> items,
-                                  const std::vector<std::string>& keys, int dim, Embed embed) {
+Embeddings EmbeddingCache::lookup(std::span<const Item> items, const std::vector<std::string>& keys,
+                                  int dim, Embed embed) {
   // the first occurrence of each unknown key is embedded; repeats within the call are hits
   std::vector<Item> missing;
   std::vector<std::string> missing_keys;
   for (size_t i = 0; i < items.size(); ++i) {
-    const bool known = entries_.count(keys[i]) ||
-                       std::find(missing_keys.begin(), missing_keys.end(), keys[i]) !=
-                           missing_keys.end();
+    const bool known =
+        entries_.count(keys[i]) ||
+        std::find(missing_keys.begin(), missing_keys.end(), keys[i]) != missing_keys.end();
     if (known) continue;
     missing.push_back(items[i]);
     missing_keys.push_back(keys[i]);

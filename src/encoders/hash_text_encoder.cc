@@ -33,9 +33,10 @@ class HashTextEncoder final : public TextEncoder {
       : TextEncoder("hash", config.dim), config_(config) {
     if (config.dim < 1 || config.word_ngrams < 1 || config.char_ngram < 0 ||
         !(config.char_weight >= 0)) {
-      fail("hash text encoder: dim {} / word_ngrams {} / char_ngram {} / char_weight {} out of "
-           "range (expected >= 1, >= 1, >= 0, >= 0)",
-           config.dim, config.word_ngrams, config.char_ngram, config.char_weight);
+      fail(
+          "hash text encoder: dim {} / word_ngrams {} / char_ngram {} / char_weight {} out of "
+          "range (expected >= 1, >= 1, >= 0, >= 0)",
+          config.dim, config.word_ngrams, config.char_ngram, config.char_weight);
     }
   }
 
@@ -61,8 +62,7 @@ class HashTextEncoder final : public TextEncoder {
     for (const auto& word : w) {
       const std::string padded = "<" + word + ">";
       for (size_t i = 0; c > 0 && i + c <= padded.size(); ++i) {
-        add(fnv1a(std::string_view(padded).substr(i, c), fnv1a("char")), config_.char_weight,
-            row);
+        add(fnv1a(std::string_view(padded).substr(i, c), fnv1a("char")), config_.char_weight, row);
       }
     }
     double norm = 0;

@@ -19,9 +19,10 @@ int histogram_dim(const HistogramConfig& c) {
   }
   if (c.grid < 1 || c.grid > c.preprocess.size || c.colour_bins < 1 || c.colour_bins > 16 ||
       c.orientation_bins < 1 || c.orientation_bins > 64) {
-    fail("histogram grid {} / colour_bins {} / orientation_bins {} out of range (expected "
-         "1..size, 1..16, 1..64)",
-         c.grid, c.colour_bins, c.orientation_bins);
+    fail(
+        "histogram grid {} / colour_bins {} / orientation_bins {} out of range (expected "
+        "1..size, 1..16, 1..64)",
+        c.grid, c.colour_bins, c.orientation_bins);
   }
   return c.grid * c.grid * (c.colour_bins * c.colour_bins * c.colour_bins + c.orientation_bins);
 }
@@ -67,9 +68,9 @@ class HistogramEncoder final : public ImageEncoder {
         // unsigned orientation in [0, pi): an edge looks the same from either side
         double angle = std::atan2(dy, dx);
         if (angle < 0) angle += std::numbers::pi;
-        const int o = std::min(static_cast<int>(angle / std::numbers::pi *
-                                                config_.orientation_bins),
-                               config_.orientation_bins - 1);
+        const int o =
+            std::min(static_cast<int>(angle / std::numbers::pi * config_.orientation_bins),
+                     config_.orientation_bins - 1);
         cell[colours + o] += magnitude;
       }
     }

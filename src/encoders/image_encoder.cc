@@ -44,9 +44,10 @@ std::unique_ptr<ImageEncoder> make_image_encoder(const ImageEncoderConfig& confi
     return make_torchscript_image_encoder(spec.substr(prefix.size()), config.torchscript,
                                           config.batch);
   }
-  fail("image encoder spec '{}' is unknown (expected pixels, randconv, histogram or "
-       "torchscript:FILE)",
-       spec);
+  fail(
+      "image encoder spec '{}' is unknown (expected pixels, randconv, histogram or "
+      "torchscript:FILE)",
+      spec);
 }
 
 }  // namespace lagea::encoders

@@ -22,7 +22,9 @@ class OpenAiTextEncoder final : public TextEncoder {
   OpenAiTextEncoder(const std::string& url, const std::string& model,
                     const OpenAiEmbeddingsConfig& config)
       : TextEncoder("openai:" + url + (model.empty() ? "" : "#" + model), 0),
-        client_(trim_slash(url), config.http), path_(endpoint_path(url)), model_(model),
+        client_(trim_slash(url), config.http),
+        path_(endpoint_path(url)),
+        model_(model),
         batch_(config.batch) {
     if (batch_ < 1) fail("openai embeddings batch {} is invalid (expected >= 1)", batch_);
     // learn the dimension now: an unreachable or misconfigured server fails at start
@@ -69,13 +71,12 @@ class OpenAiTextEncoder final : public TextEncoder {
     size_t want = static_cast<size_t>(expected_dim);  // 0: the first entry sets it
     for (size_t i = 0; i < count; ++i) {
       const auto& item = reply["data"][i];
-      const bool has_vector = item.is_object() && item.contains("embedding") &&
-                              item["embedding"].is_array();
+      const bool has_vector =
+          item.is_object() && item.contains("embedding") && item["embedding"].is_array();
       // servers that omit "index" answer in input order
       const size_t index = has_vector ? item.value("index", i) : count;
       if (index >= count || !out[index].empty()) {
-        fail("embeddings reply from {}: entry {} has a bad index or no embedding array", where,
-             i);
+        fail("embeddings reply from {}: entry {} has a bad index or no embedding array", where, i);
       }
       for (const auto& v : item["embedding"]) {
         if (!v.is_number()) fail("embeddings reply from {}: entry {} holds a non-number", where, i);

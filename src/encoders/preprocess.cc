@@ -44,9 +44,10 @@ std::vector<Taps> resample_taps(int in_offset, int in_len, int out_len) {
 void check_frame(const render::Image& frame, size_t index) {
   if (frame.width < 1 || frame.height < 1 ||
       frame.rgb.size() != static_cast<size_t>(frame.width) * frame.height * 3) {
-    fail("frame {} of the batch is {}x{} with {} bytes (expected width*height*3 bytes, both "
-         "sides >= 1)",
-         index, frame.width, frame.height, frame.rgb.size());
+    fail(
+        "frame {} of the batch is {}x{} with {} bytes (expected width*height*3 bytes, both "
+        "sides >= 1)",
+        index, frame.width, frame.height, frame.rgb.size());
   }
 }
 
@@ -108,8 +109,7 @@ void validate(const PreprocessConfig& config) {
   }
 }
 
-void preprocess(std::span<const render::Image> frames, const PreprocessConfig& config,
-                float* out) {
+void preprocess(std::span<const render::Image> frames, const PreprocessConfig& config, float* out) {
   validate(config);
   const size_t per_frame = 3 * static_cast<size_t>(config.size) * config.size;
   for (size_t i = 0; i < frames.size(); ++i) {

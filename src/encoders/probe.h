@@ -38,12 +38,12 @@ struct ProbeEpisode {
 };
 
 struct ProbeData {
-  std::vector<render::Image> goals;   // per usable seed: the expert's first success frame
-  std::vector<int> goal_steps;        // (goals) frame index of that success in the expert episode
-  std::vector<ProbeEpisode> expert;   // (goals) one expert episode per goal
-  std::vector<ProbeEpisode> random;   // (goals) a random episode on the same seed
-  int skipped = 0;                    // seeds whose expert never succeeded (no goal image)
-  double render_ms_per_frame = 0;     // simulation + rendering wall time, for context
+  std::vector<render::Image> goals;  // per usable seed: the expert's first success frame
+  std::vector<int> goal_steps;       // (goals) frame index of that success in the expert episode
+  std::vector<ProbeEpisode> expert;  // (goals) one expert episode per goal
+  std::vector<ProbeEpisode> random;  // (goals) a random episode on the same seed
+  int skipped = 0;                   // seeds whose expert never succeeded (no goal image)
+  double render_ms_per_frame = 0;    // simulation + rendering wall time, for context
 };
 
 // Renders the episodes. Throws lagea::Error for bad config values or if no expert succeeds.
@@ -52,12 +52,12 @@ ProbeData record_probe(const ProbeConfig& config);
 struct ProbeScore {
   std::string spec;
   int dim = 0;
-  double spearman = 0;      // mean over expert episodes
-  double spearman_min = 0;  // worst expert episode
-  double auc = 0;           // success vs failure frames, pooled
+  double spearman = 0;          // mean over expert episodes
+  double spearman_min = 0;      // worst expert episode
+  double auc = 0;               // success vs failure frames, pooled
   double ms_per_frame = 0;      // encoding wall time, batched as the encoder's config says
   double cpu_ms_per_frame = 0;  // process CPU time (all threads): the cost on a busy machine
-  int64_t frames = 0;       // frames encoded (goal images included)
+  int64_t frames = 0;           // frames encoded (goal images included)
 };
 
 ProbeScore score_encoder(ImageEncoder& encoder, const ProbeData& data);

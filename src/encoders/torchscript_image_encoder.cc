@@ -16,9 +16,10 @@ std::string first_line(const std::string& text) { return text.substr(0, text.fin
 
 torch::jit::Module load_module(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) {
-    fail("TorchScript image encoder '{}': no such file (export one with "
-         "tools/export_image_tower.py)",
-         path);
+    fail(
+        "TorchScript image encoder '{}': no such file (export one with "
+        "tools/export_image_tower.py)",
+        path);
   }
   try {
     auto module = torch::jit::load(path, torch::kCPU);
@@ -32,7 +33,9 @@ torch::jit::Module load_module(const std::string& path) {
 class TorchScriptImageEncoder final : public ImageEncoder {
  public:
   TorchScriptImageEncoder(const std::string& path, const TorchScriptImageConfig& config, int batch)
-      : ImageEncoder("torchscript:" + path, 0, batch), config_(config), path_(path),
+      : ImageEncoder("torchscript:" + path, 0, batch),
+        config_(config),
+        path_(path),
         module_(load_module(path)) {
     validate(config.preprocess);
     const int64_t s = config.preprocess.size;
@@ -60,9 +63,10 @@ class TorchScriptImageEncoder final : public ImageEncoder {
     try {
       result = module_.forward({x});
     } catch (const std::exception& e) {
-      fail("TorchScript image encoder '{}' failed on a ({} x 3 x {} x {}) input: {} (check "
-           "torchscript.preprocess.size)",
-           path_, x.size(0), x.size(2), x.size(3), first_line(e.what()));
+      fail(
+          "TorchScript image encoder '{}' failed on a ({} x 3 x {} x {}) input: {} (check "
+          "torchscript.preprocess.size)",
+          path_, x.size(0), x.size(2), x.size(3), first_line(e.what()));
     }
     if (!result.isTensor()) {
       fail("TorchScript image encoder '{}' returned a {}, expected a (batch x dim) tensor", path_,

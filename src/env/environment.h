@@ -25,11 +25,11 @@ class Renderer;
 namespace lagea::env {
 
 struct EnvConfig {
-  std::string task = "reach";      // "drawer-open", "drawer-open-v2", "drawer-open-v2-goal-hidden"
-  std::string variant = "random";  // fixed | random; a -goal-hidden/-goal-observable name wins
-  int64_t seed = 0;                // run seed: the fixed variant's configuration comes from it
-  std::string assets = "";         // "" = our scenes; else an upstream asset dir (sawyer_xyz/)
-  std::string reward = "sparse";   // sparse: success - 1 (LaGEA); dense: oracle shaping
+  std::string task = "reach";
+  std::string variant = "random";
+  int64_t seed = 0;
+  std::string assets = "";
+  std::string reward = "sparse";
 
   template <class V>
   void visit(V& v) {

@@ -17,13 +17,13 @@ struct RolloutOptions {
   std::string video;              // GIF path; "" = no video
   std::string camera;             // video camera; "": the family's default
   int video_size = 160;           // video frame side in pixels
-  int video_every = 2;            // keep every n-th step in the video (Meta-World's 80 Hz -> 40 fps)
+  int video_every = 2;  // keep every n-th step in the video (Meta-World's 80 Hz -> 40 fps)
 };
 
 struct EpisodeResult {
-  bool any_success = false;     // success on any step
-  bool final_success = false;   // success on the last step (the horizon's, or a divergence's)
-  int first_success = -1;       // 1-based step of the first success, -1 if none
+  bool any_success = false;    // success on any step
+  bool final_success = false;  // success on the last step (the horizon's, or a divergence's)
+  int first_success = -1;      // 1-based step of the first success, -1 if none
 };
 
 struct RolloutSummary {

@@ -6,7 +6,6 @@
 
 #include <cerrno>
 #include <cstring>
-
 #include <vector>
 
 #include "core/error.h"
@@ -58,7 +57,8 @@ GifWriter::GifWriter(const std::string& path, int width, int height, int delay_c
   static const GifByteType kLoop[] = {1, 0, 0};
   if (ok == GIF_ERROR || EGifPutExtensionLeader(gif_, APPLICATION_EXT_FUNC_CODE) == GIF_ERROR ||
       EGifPutExtensionBlock(gif_, 11, kNetscape) == GIF_ERROR ||
-      EGifPutExtensionBlock(gif_, 3, kLoop) == GIF_ERROR || EGifPutExtensionTrailer(gif_) == GIF_ERROR) {
+      EGifPutExtensionBlock(gif_, 3, kLoop) == GIF_ERROR ||
+      EGifPutExtensionTrailer(gif_) == GIF_ERROR) {
     fail("cannot write GIF header to '{}'", path);
   }
 }

@@ -16,8 +16,7 @@ void Agents::begin_episode() {
   if (relay_) relay_->begin_episode();
 }
 
-void Agents::act(std::span<const float> obs, int episode_step, Rng& rng,
-                 std::span<float> action) {
+void Agents::act(std::span<const float> obs, int episode_step, Rng& rng, std::span<float> action) {
   if (relay_ && relay_->acts_at(episode_step)) {
     relay_->act(obs, rng, action);
   } else {

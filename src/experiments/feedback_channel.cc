@@ -38,8 +38,8 @@ FeedbackChannel::FeedbackChannel(const FeedbackChannelOptions& o, const TrainEnv
 }
 
 const std::vector<std::string>& FeedbackChannel::columns() {
-  static const std::vector<std::string> names = {
-      "fb_submitted", "fb_delivered", "fb_failed", "fb_dropped", "fb_episodes_written"};
+  static const std::vector<std::string> names = {"fb_submitted", "fb_delivered", "fb_failed",
+                                                 "fb_dropped", "fb_episodes_written"};
   return names;
 }
 
@@ -111,8 +111,7 @@ void FeedbackChannel::apply_through(int64_t last, learn::ReplayBuffer& buffer) {
   while (!pending_.empty() && pending_.begin()->first <= last) {
     auto& [episode, p] = *pending_.begin();
     collect();
-    if (!p.arrived &&
-        async_->wait_for(static_cast<uint64_t>(episode), delivery_.drain_timeout_s)) {
+    if (!p.arrived && async_->wait_for(static_cast<uint64_t>(episode), delivery_.drain_timeout_s)) {
       collect();
     }
     apply(episode, p, buffer);  // never arrived: the rows keep zeros ("no feedback")

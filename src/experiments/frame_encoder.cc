@@ -34,8 +34,8 @@ void FrameEncoder::step(TrainEnv& env, bool success) {
 
 shaping::Episode FrameEncoder::episode() const {
   auto steps = static_cast<int64_t>(episode_success_.size());
-  at::Tensor frames = torch::from_blob(const_cast<float*>(episode_frames_.data()),
-                                       {steps, dim()}, torch::kFloat);
+  at::Tensor frames =
+      torch::from_blob(const_cast<float*>(episode_frames_.data()), {steps, dim()}, torch::kFloat);
   return {frames.clone(), episode_success_, {}};
 }
 

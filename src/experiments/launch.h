@@ -30,8 +30,8 @@ struct EvalArgs {
   std::string run_dir;
   std::string checkpoint = "latest";  // "latest" or a checkpoint file
   std::optional<int> episodes;        // default: the run's eval protocol
-  std::string camera;  // "": the task family's default camera
-  std::string video;  // GIF of the episodes ("" = none)
+  std::string camera;                 // "": the task family's default camera
+  std::string video;                  // GIF of the episodes ("" = none)
   int video_size = 256;
 };
 

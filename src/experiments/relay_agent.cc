@@ -8,7 +8,8 @@ RelayAgent::RelayAgent(shaping::RelaySchedule& schedule, const learn::SacConfig&
                        int action_dim, uint64_t seed, bool overlap, int torch_threads)
     : schedule_(schedule), plain_(sac, obs_dim, action_dim, seed) {
   if (overlap) {
-    side_ = std::make_unique<SideThread>([torch_threads] { learn::set_torch_threads(torch_threads); });
+    side_ =
+        std::make_unique<SideThread>([torch_threads] { learn::set_torch_threads(torch_threads); });
   }
 }
 

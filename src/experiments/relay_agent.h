@@ -29,7 +29,8 @@ class RelayAgent {
   // The plain agent's action with the schedule's noise, clipped to [-1, 1].
   void act(std::span<const float> obs, Rng& rng, std::span<float> action);
   // Updates `main` on (batch, reward) and the plain agent on the batch's own sparse reward.
-  learn::SacStats update(learn::Sac& main, const learn::Batch& batch, std::span<const float> reward);
+  learn::SacStats update(learn::Sac& main, const learn::Batch& batch,
+                         std::span<const float> reward);
 
   void save(learn::ArchiveWriter& out) const { plain_.save(out, "plain."); }
   void restore(const learn::ArchiveReader& in) { plain_.restore(in, "plain."); }

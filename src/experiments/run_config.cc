@@ -1,11 +1,11 @@
 #include "experiments/run_config.h"
 
+#include <cctype>
+#include <map>
+
 #include "core/config.h"
 #include "core/error.h"
 #include "tasks/registry.h"
-
-#include <cctype>
-#include <map>
 
 namespace lagea::experiments {
 namespace {

@@ -1,5 +1,6 @@
 // Everything a training run is configured by, one struct per component; `lagea train` builds it
-// from defaults, then --config FILE.toml, then --set key=value, and writes it to RUN_DIR/config.toml.
+// from defaults, then --config FILE.toml, then --set key=value, and writes it to
+// RUN_DIR/config.toml.
 #pragma once
 
 #include <string>
@@ -35,7 +36,8 @@ struct TrainConfig {
              "reward method (`lagea train --help` describes each); sac = sparse task reward only");
     v("steps", steps, "env steps in total (paper: 1M)");
     v("warmup", warmup, "uniform random actions before the first update (reference: 10k)");
-    v("updates_per_step", updates_per_step, "gradient updates per env step after warm-up (reference)");
+    v("updates_per_step", updates_per_step,
+      "gradient updates per env step after warm-up (reference)");
     v("threads", threads, "libtorch threads; 1 leaves the other core to the simulator");
     v("overlap_plain", overlap_plain,
       "relay RL: update the plain agent on a second thread while the main agent updates (the "
@@ -55,8 +57,10 @@ struct EvalConfig {
   template <class V>
   void visit(V& v) {
     v("every", every, "env steps between evaluations (reference: 10k)");
-    v("episodes_random", episodes_random, "episodes per evaluation on random-goal tasks (reference)");
-    v("episodes_fixed", episodes_fixed, "episodes per evaluation on fixed-goal tasks (deterministic)");
+    v("episodes_random", episodes_random,
+      "episodes per evaluation on random-goal tasks (reference)");
+    v("episodes_fixed", episodes_fixed,
+      "episodes per evaluation on fixed-goal tasks (deterministic)");
   }
 };
 

@@ -32,9 +32,9 @@ RunLogs::RunLogs(const RunDir& dir, const std::vector<std::string>& stat_columns
 
 void RunLogs::episode(const TrainerState& s, double seconds) {
   double n = std::max<int64_t>(s.episode_updates, 1);
-  std::vector<double> row = {double(s.step),        double(s.episode), s.episode_return,
-                             double(s.success_final), double(s.success_any),
-                             double(s.episode_step),  double(s.diverged)};
+  std::vector<double> row = {double(s.step),          double(s.episode),     s.episode_return,
+                             double(s.success_final), double(s.success_any), double(s.episode_step),
+                             double(s.diverged)};
   for (double sum : s.episode_losses) row.push_back(s.episode_updates ? sum / n : NAN);
   row.push_back(s.episode_step / std::max(seconds, 1e-9));
   for (double sum : s.episode_stats) row.push_back(s.episode_updates ? sum / n : NAN);
@@ -42,8 +42,8 @@ void RunLogs::episode(const TrainerState& s, double seconds) {
 }
 
 void RunLogs::eval(int64_t step, const EvalResult& r, double wall_s) {
-  eval_->row({double(step), double(r.episodes), r.success_final, r.success_any, r.mean_return,
-              wall_s});
+  eval_->row(
+      {double(step), double(r.episodes), r.success_final, r.success_any, r.mean_return, wall_s});
 }
 
 void RunLogs::sizes(TrainerState& state) const {

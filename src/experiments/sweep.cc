@@ -40,7 +40,7 @@ void check_plan(const SweepPlan& p) {
   if (p.variant != "fixed" && p.variant != "random") {
     fail("variant '{}' is invalid (expected fixed or random)", p.variant);
   }
-  for (const auto& m : p.methods) shaping::find_method(m);  // throws for an unknown method
+  for (const auto& m : p.methods) shaping::find_method(m);    // throws for an unknown method
   for (const auto& t : p.tasks) tasks::resolve_task_name(t);  // throws for an unknown task
   for (int64_t s : p.seeds) {
     if (s < 0) fail("sweep seed {} must be >= 0", s);

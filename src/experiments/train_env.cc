@@ -7,8 +7,13 @@ namespace lagea::experiments {
 namespace {
 
 EnvStep convert(env::Step&& s) {
-  return {std::move(s.obs), static_cast<float>(s.reward), s.terminated, s.truncated,
-          s.diverged,       s.info.success,                 s.info};
+  return {std::move(s.obs),
+          static_cast<float>(s.reward),
+          s.terminated,
+          s.truncated,
+          s.diverged,
+          s.info.success,
+          s.info};
 }
 
 class TaskEnv final : public TrainEnv {
@@ -38,8 +43,7 @@ class TaskEnv final : public TrainEnv {
 };
 
 [[noreturn]] void missing(const char* what) {
-  fail("this environment has no {}: the shaping methods need a task environment (env.task)",
-       what);
+  fail("this environment has no {}: the shaping methods need a task environment (env.task)", what);
 }
 
 }  // namespace

@@ -1,10 +1,10 @@
 #include "experiments/trainer.h"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "core/error.h"
@@ -35,8 +35,12 @@ std::optional<FeedbackChannel> make_feedback(const RunConfig& c, const TrainEnv&
                                              const FrameEncoder* frames, MethodRunner& method,
                                              const RunDir& dir) {
   if (!method.spec().inputs.feedback) return std::nullopt;
-  FeedbackChannelOptions o{c.delivery,       c.feedback,    c.shaping.key_frames.mode == "vlm",
-                           frames->camera(), frames->dim(), dir.root / "feedback.jsonl",
+  FeedbackChannelOptions o{c.delivery,
+                           c.feedback,
+                           c.shaping.key_frames.mode == "vlm",
+                           frames->camera(),
+                           frames->dim(),
+                           dir.root / "feedback.jsonl",
                            stream_seed(c.env.seed, RngStream::kFeedback)};
   return std::make_optional<FeedbackChannel>(o, env, method.method(), *method.texts(),
                                              env.instruction());
@@ -59,6 +63,14 @@ std::vector<std::string> stat_columns(const MethodRunner& method) {
   return columns;
 }
 
+// A diverged simulation ends its episode (truncated, counted), not the run.
+void warn_divergence(const TrainerState& s) {
+  fmt::print(stderr,
+             "lagea: warning: the simulation diverged at step {} (episode {}): the episode "
+             "ends, training goes on ({} so far)\n",
+             s.step, s.episode, s.diverged_episodes);
+}
+
 // The environment's state is not saved: the episode in progress is replayed from its seed and
 // actions, which the environment contract makes bit-identical. Throws lagea::Error otherwise.
 std::vector<float> replay_episode(TrainEnv& env, const TrainerState& state,
@@ -66,7 +78,8 @@ std::vector<float> replay_episode(TrainEnv& env, const TrainerState& state,
                                   const std::vector<float>& saved_obs, const RunDir& dir) {
   std::vector<float> obs = env.reset(state.episode_seed).obs;
   const size_t n = static_cast<size_t>(env.action_dim());
-  for (size_t i = 0; i < actions.size(); i += n) obs = env.step(std::span(actions).subspan(i, n)).obs;
+  for (size_t i = 0; i < actions.size(); i += n)
+    obs = env.step(std::span(actions).subspan(i, n)).obs;
   if (obs != saved_obs) {
     fail(
         "cannot resume from '{}': replaying the current episode did not reproduce the saved "
@@ -123,7 +136,7 @@ class Trainer {
     checkpoint();
     if (!interrupted && state_.last_eval_step != state_.step) evaluate_now();
     progress_.finish();
-    TrainResult result = result_of(interrupted);
+    TrainResult result = state_.result(dir_.root, resumed_from_, interrupted, wall_s());
     write_file_atomic(dir_.summary(), summary_json(result, config_));
     plot_run(dir_.root, dir_.curve());
     return result;
@@ -132,12 +145,12 @@ class Trainer {
  private:
   // ------------------------------------------------------------------ one env step
   void step() {
-    act();                                                 // warm-up, relay's plain agent, SAC
-    EnvStep s = env_->step(action_);                       // physics
-    if (frames_) frames_->step(*env_, s.success);          // render + encode
-    if (feedback_) feedback_->record(*env_, s.info);       // the episode's record
-    store(s);                                              // replay row
-    if (state_.step > config_.train.warmup) update();      // shaping reward, heads, SAC
+    act();                                             // warm-up, relay's plain agent, SAC
+    EnvStep s = env_->step(action_);                   // physics
+    if (frames_) frames_->step(*env_, s.success);      // render + encode
+    if (feedback_) feedback_->record(*env_, s.info);   // the episode's record
+    store(s);                                          // replay row
+    if (state_.step > config_.train.warmup) update();  // shaping reward, heads, SAC
     if (s.terminated || s.truncated) {
       end_episode();
     } else {
@@ -157,24 +170,19 @@ class Trainer {
   }
 
   void store(const EnvStep& s) {
-    int64_t row = buffer_.add({.obs = obs_,
-                               .action = action_,
-                               .reward = s.reward,
-                               .next_obs = s.obs,
-                               .terminated = s.terminated,
-                               .success = s.success,
-                               .episode = state_.episode,
-                               .step = state_.episode_step,
-                               .frame_before = frames_ ? frames_->before() : std::span<const float>{},
-                               .frame_after = frames_ ? frames_->after() : std::span<const float>{}});
-    if (state_.episode_step == 0) state_.episode_first_row = row;
+    int64_t row =
+        buffer_.add({.obs = obs_,
+                     .action = action_,
+                     .reward = s.reward,
+                     .next_obs = s.obs,
+                     .terminated = s.terminated,
+                     .success = s.success,
+                     .episode = state_.episode,
+                     .step = state_.episode_step,
+                     .frame_before = frames_ ? frames_->before() : std::span<const float>{},
+                     .frame_after = frames_ ? frames_->after() : std::span<const float>{}});
     episode_actions_.insert(episode_actions_.end(), action_.begin(), action_.end());
-    state_.episode_return += s.reward;
-    state_.success_any = state_.success_any || s.success;
-    state_.success_final = s.success;
-    state_.diverged = s.diverged;
-    ++state_.episode_step;
-    ++state_.step;
+    state_.add_step(row, s.reward, s.success, s.diverged);
   }
 
   void update() {
@@ -183,7 +191,7 @@ class Trainer {
       buffer_.sample(rng_, batch_);
       method_.begin(batch_, state_.step, reward_, method_stats);  // reward; heads start training
       learn::SacStats s = agents_.update(batch_, reward_);        // SAC (+ relay's plain agent)
-      method_.finish(method_stats);                                // heads done
+      method_.finish(method_stats);                               // heads done
       if (feedback_) feedback_->counts(std::span(stats_).subspan(method_stats.size()));
       state_.add_update(s, stats_);
     }
@@ -191,7 +199,7 @@ class Trainer {
 
   // ------------------------------------------------------------------ episodes
   void end_episode() {
-    if (state_.diverged) warn_divergence();
+    if (state_.diverged) warn_divergence(state_);
     EpisodeRows rows{state_.episode, state_.episode_first_row, state_.episode_step};
     if (feedback_) {
       feedback_->end_episode(rows, frames_->episode(), buffer_);  // key frames + reflection
@@ -212,14 +220,6 @@ class Trainer {
     if (feedback_) feedback_->reset();
     agents_.begin_episode();
     episode_start_ = Clock::now();
-  }
-
-  // A diverged simulation ends its episode (truncated, counted), not the run.
-  void warn_divergence() {
-    ++state_.diverged_episodes;
-    fmt::print(stderr, "lagea: warning: the simulation diverged at step {} (episode {}): the "
-               "episode ends, training goes on ({} so far)\n", state_.step, state_.episode,
-               state_.diverged_episodes);
   }
 
   // ------------------------------------------------------------------ evaluation
@@ -270,13 +270,6 @@ class Trainer {
     return wall_before_ + std::chrono::duration<double>(Clock::now() - session_start_).count();
   }
 
-  TrainResult result_of(bool interrupted) const {
-    return {dir_.root,        state_.step,         resumed_from_,
-            state_.episode,   interrupted,         wall_s(),
-            state_.last_eval, state_.best_success, state_.first_solved_step,
-            state_.diverged_episodes};
-  }
-
   TrainOptions& options_;
   RunConfig config_;
   RunDir dir_;
@@ -284,14 +277,14 @@ class Trainer {
   std::optional<FrameEncoder> frames_;  // methods with frames
   MethodRunner method_;
   learn::ReplayBuffer buffer_;
-  learn::Batch batch_;                      // read by the head training until method_.finish()
-  std::vector<float> reward_;               // (batch) what SAC trains on
-  std::vector<double> stats_;               // (method + feedback columns) of the last update
+  learn::Batch batch_;                       // read by the head training until method_.finish()
+  std::vector<float> reward_;                // (batch) what SAC trains on
+  std::vector<double> stats_;                // (method + feedback columns) of the last update
   std::optional<FeedbackChannel> feedback_;  // methods with feedback
   Agents agents_;
-  std::vector<float> action_;                // (action_dim)
-  std::vector<float> obs_;                   // (obs_dim) current observation
-  std::vector<float> episode_actions_;       // (episode_step x action_dim), for resume replay
+  std::vector<float> action_;           // (action_dim)
+  std::vector<float> obs_;              // (obs_dim) current observation
+  std::vector<float> episode_actions_;  // (episode_step x action_dim), for resume replay
   Rng rng_;
   TrainerState state_;
   std::optional<RunLogs> logs_;

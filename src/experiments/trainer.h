@@ -15,6 +15,7 @@
 #include "experiments/run_config.h"
 #include "experiments/run_dir.h"
 #include "experiments/train_env.h"
+#include "experiments/train_result.h"
 
 namespace lagea::experiments {
 
@@ -26,19 +27,6 @@ struct TrainOptions {
   bool resume = false;  // continue from run_dir/checkpoints/latest.ckpt
   EnvFactory make_env = make_task_env;
   std::FILE* out = stdout;  // progress; a TTY gets one updating line, else one line per eval
-};
-
-struct TrainResult {
-  std::filesystem::path run_dir;
-  int64_t steps = 0;
-  int64_t resumed_from = 0;  // step this session started at (0 for a new run)
-  int64_t episodes = 0;
-  bool interrupted = false;  // stopped by SIGINT/SIGTERM (checkpoint written)
-  double wall_s = 0;         // over all sessions of the run
-  EvalResult last_eval;
-  double best_success = 0;         // best eval success_final
-  int64_t first_solved_step = -1;  // first eval with success_final = 1, -1 if none
-  int64_t diverged_episodes = 0;   // episodes the simulation's divergence ended
 };
 
 // Runs (or resumes) training to config.train.steps; writes every run-dir file.

@@ -21,6 +21,17 @@ void TrainerState::begin_episode(uint64_t seed) {
   std::fill(episode_stats.begin(), episode_stats.end(), 0.0);
 }
 
+void TrainerState::add_step(int64_t row, double reward, bool success, bool diverged_now) {
+  if (episode_step == 0) episode_first_row = row;
+  episode_return += reward;
+  success_any = success_any || success;
+  success_final = success;
+  diverged = diverged_now;
+  diverged_episodes += diverged_now ? 1 : 0;
+  ++episode_step;
+  ++step;
+}
+
 void TrainerState::add_update(const learn::SacStats& s, std::span<const double> stats) {
   auto& sum = episode_losses;
   sum[0] += s.critic_loss, sum[1] += s.actor_loss, sum[2] += s.alpha_loss;
@@ -34,6 +45,12 @@ void TrainerState::add_eval(const EvalResult& r) {
   last_eval_step = step;
   best_success = std::max(best_success, r.success_final);
   if (r.success_final >= 1.0 && first_solved_step < 0) first_solved_step = step;
+}
+
+TrainResult TrainerState::result(const std::filesystem::path& run_dir, int64_t resumed_from,
+                                 bool interrupted, double wall) const {
+  return {run_dir, step,      resumed_from, episode,           interrupted,
+          wall,    last_eval, best_success, first_solved_step, diverged_episodes};
 }
 
 void save_trainer_state(learn::ArchiveWriter& out, TrainerState& state, const Rng& rng,

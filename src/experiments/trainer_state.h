@@ -1,15 +1,17 @@
 // The training loop's counters and the parts of its state a checkpoint needs besides the agent,
-// the replay buffer and the pipeline's stages: each field is listed once in visit(), which both saves and
-// restores it as a named checkpoint record.
+// the replay buffer and the pipeline's stages: each field is listed once in visit(), which both
+// saves and restores it as a named checkpoint record.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <filesystem>
 #include <span>
 #include <vector>
 
 #include "core/rng.h"
 #include "experiments/evaluate.h"
+#include "experiments/train_result.h"
 #include "learn/archive.h"
 #include "learn/replay_buffer.h"
 #include "learn/sac.h"
@@ -24,8 +26,8 @@ struct TrainerState {
   uint64_t episode_seed = 0;      // its reset seed (resume replays it)
   double episode_return = 0;
   bool success_any = false;
-  bool success_final = false;  // the success test after its latest step
-  bool diverged = false;       // it ended because the simulation diverged
+  bool success_final = false;     // the success test after its latest step
+  bool diverged = false;          // it ended because the simulation diverged
   int64_t diverged_episodes = 0;  // over the run
   int64_t episode_updates = 0;
   std::array<double, 6> episode_losses{};  // sums over the episode's updates, metrics.csv order
@@ -40,10 +42,15 @@ struct TrainerState {
 
   // A new episode from reset seed `seed`: its counters and sums start over.
   void begin_episode(uint64_t seed);
+  // One env step stored at replay row `row`: the episode's and the run's counters.
+  void add_step(int64_t row, double reward, bool success, bool diverged);
   // One update's SAC statistics and method + feedback statistics, summed over the episode.
   void add_update(const learn::SacStats& sac, std::span<const double> stats);
   // An evaluation at the current step.
   void add_eval(const EvalResult& result);
+  // What train() reports for this state.
+  TrainResult result(const std::filesystem::path& run_dir, int64_t resumed_from, bool interrupted,
+                     double wall_s) const;
 
   template <class V>
   void visit(V&& v) {

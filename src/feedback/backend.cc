@@ -24,8 +24,10 @@ std::unique_ptr<Backend> make_backend(const FeedbackConfig& config, uint64_t see
   if (config.vlm.starts_with("openai:")) {
     return make_openai_backend(config.vlm.substr(7), config);
   }
-  fail("unknown VLM spec '{}' (expected builtin or openai:<URL>, e.g. openai:http://127.0.0.1:8080/v1)",
-       config.vlm);
+  fail(
+      "unknown VLM spec '{}' (expected builtin or openai:<URL>, e.g. "
+      "openai:http://127.0.0.1:8080/v1)",
+      config.vlm);
 }
 
 }  // namespace lagea::feedback

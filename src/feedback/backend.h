@@ -34,11 +34,13 @@ class Backend {
 };
 
 std::unique_ptr<Backend> make_builtin_backend(const FeedbackConfig& config, uint64_t seed);
-// `base_url` as in the OpenAI clients, e.g. http://127.0.0.1:8080/v1 (POSTs <url>/chat/completions).
+// `base_url` as in the OpenAI clients, e.g. http://127.0.0.1:8080/v1 (POSTs
+// <url>/chat/completions).
 std::unique_ptr<Backend> make_openai_backend(const std::string& base_url,
                                              const FeedbackConfig& config);
 
-// By config.vlm. Throws lagea::Error for an unknown spec or bad config (e.g. a missing API key variable).
+// By config.vlm. Throws lagea::Error for an unknown spec or bad config (e.g. a missing API key
+// variable).
 std::unique_ptr<Backend> make_backend(const FeedbackConfig& config, uint64_t seed);
 
 }  // namespace lagea::feedback

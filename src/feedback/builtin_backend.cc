@@ -25,10 +25,13 @@ class BuiltinBackend final : public Backend {
     } else {
       out.reflection = std::move(r);
     }
-    out.provenance = {kBuiltinSource, kBuiltinModel, freeform_ ? "freeform" : "structured", 1,
-                      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-                          .count(),
-                      {}};
+    out.provenance = {
+        kBuiltinSource,
+        kBuiltinModel,
+        freeform_ ? "freeform" : "structured",
+        1,
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+        {}};
     return out;
   }
 

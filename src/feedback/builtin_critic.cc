@@ -29,10 +29,10 @@ struct Track {
   int first_near = -1;              // first step with the hand at the object
   int first_close_near = -1;        // first step the gripper closed at the object
   int first_grasp = -1, last_grasp = -1;
-  int first_moved = -1;             // first step the object left its start
+  int first_moved = -1;  // first step the object left its start
   int first_success = -1;
-  int best_goal = 0;                // argmin to_goal
-  int stray_contact = -1;           // first new contact while far from the object
+  int best_goal = 0;       // argmin to_goal
+  int stray_contact = -1;  // first new contact while far from the object
 };
 
 int argmin(const std::vector<double>& v) {
@@ -103,15 +103,17 @@ Diagnosis moved_not_at_goal(const EpisodeRecord& r, const Track& t, const Critic
     return {codes::kInsufficientForce,
             fmt::format("the object moved towards the goal but stopped {:.1f} cm short of it",
                         cm(t.to_goal[end])),
-            {}, {t.first_moved, end}};
+            {},
+            {t.first_moved, end}};
   }
   std::string what = r.goal_for_hand ? "hand" : "object";
-  return {codes::kDriftFromGoal,
-          fmt::format("the {} came within {:.1f} cm of the goal at step {} but ended {:.1f} cm "
-                      "away, off its course by {:.1f} cm",
-                      what, cm(t.to_goal[t.best_goal]), t.best_goal, cm(t.to_goal[end]),
-                      cm(lateral)),
-          {}, {t.best_goal, end}};
+  return {
+      codes::kDriftFromGoal,
+      fmt::format("the {} came within {:.1f} cm of the goal at step {} but ended {:.1f} cm "
+                  "away, off its course by {:.1f} cm",
+                  what, cm(t.to_goal[t.best_goal]), t.best_goal, cm(t.to_goal[end]), cm(lateral)),
+      {},
+      {t.best_goal, end}};
 }
 
 Diagnosis never_reached(const Track& t) {
@@ -120,13 +122,16 @@ Diagnosis never_reached(const Track& t) {
             fmt::format("the gripper touched something else at step {} while {:.1f} cm from the "
                         "task's object",
                         t.stray_contact, cm(t.hand_object[t.stray_contact])),
-            {}, {t.stray_contact, t.closest_object}};
+            {},
+            {t.stray_contact, t.closest_object}};
   }
   return {codes::kDriftFromGoal,
           fmt::format("the hand never reached the object, coming no closer than {:.1f} cm at "
                       "step {}",
                       cm(t.hand_object[t.closest_object]), t.closest_object),
-          {}, {t.closest_object, t.length - 1}, 0.6};
+          {},
+          {t.closest_object, t.length - 1},
+          0.6};
 }
 
 Diagnosis grasp_failure(const EpisodeRecord& r, const Track& t, const CriticConfig& c) {
@@ -134,7 +139,8 @@ Diagnosis grasp_failure(const EpisodeRecord& r, const Track& t, const CriticConf
     return {codes::kFailedGrasp,
             fmt::format("the gripper reached the object at step {} but never closed on it",
                         t.first_near),
-            {}, {t.first_near, t.closest_object}};
+            {},
+            {t.first_near, t.closest_object}};
   }
   double angle = approach_angle_deg(r, t.first_close_near, c.approach_window);
   if (angle > c.side_approach_deg) {
@@ -145,9 +151,11 @@ Diagnosis grasp_failure(const EpisodeRecord& r, const Track& t, const CriticConf
             {codes::kFailedGrasp},
             {std::max(0, t.first_close_near - c.approach_window), t.first_close_near}};
   }
-  return {codes::kFailedGrasp,
-          fmt::format("the gripper closed at step {} without holding the object", t.first_close_near),
-          {}, {t.first_close_near, t.closest_object}};
+  return {
+      codes::kFailedGrasp,
+      fmt::format("the gripper closed at step {} without holding the object", t.first_close_near),
+      {},
+      {t.first_close_near, t.closest_object}};
 }
 
 Diagnosis diagnose_failure(const EpisodeRecord& r, const Track& t, const CriticConfig& c) {
@@ -160,13 +168,15 @@ Diagnosis diagnose_failure(const EpisodeRecord& r, const Track& t, const CriticC
               fmt::format("the object slipped out of the gripper at step {}, {:.1f} cm from the "
                           "goal",
                           t.last_grasp + 1, cm(t.to_goal[t.last_grasp])),
-              {codes::kDriftFromGoal}, {t.first_grasp, t.last_grasp + 1}};
+              {codes::kDriftFromGoal},
+              {t.first_grasp, t.last_grasp + 1}};
     }
     if (t.first_moved < 0) {
-      return {codes::kInsufficientForce,
-              fmt::format("the gripper reached the object at step {} but never moved it",
-                          t.first_near),
-              {}, {t.first_near, end}};
+      return {
+          codes::kInsufficientForce,
+          fmt::format("the gripper reached the object at step {} but never moved it", t.first_near),
+          {},
+          {t.first_near, end}};
     }
   }
   return moved_not_at_goal(r, t, c);
@@ -178,8 +188,10 @@ Diagnosis diagnose_success(const EpisodeRecord& r, const Track& t) {
   if (r.goal_for_hand) {
     reason = fmt::format("the hand reached the goal at step {}", done);
   } else if (t.first_grasp >= 0) {
-    reason = fmt::format("the gripper grasped the object at step {} and brought it to the goal "
-                         "by step {}", t.first_grasp, done);
+    reason = fmt::format(
+        "the gripper grasped the object at step {} and brought it to the goal "
+        "by step {}",
+        t.first_grasp, done);
   } else {
     reason = fmt::format("the robot moved the object to the goal by step {}", done);
   }
@@ -211,7 +223,8 @@ Diagnosis wrong_failure(const Diagnosis& truth, Rng& rng) {
 }
 
 std::string fix_for(const std::string& code) {
-  if (code == codes::kWrongObject) return "Move to the task's object first and interact only with it.";
+  if (code == codes::kWrongObject)
+    return "Move to the task's object first and interact only with it.";
   if (code == codes::kBadApproach) {
     return "Approach the object from directly above, then descend and close the gripper.";
   }
@@ -254,8 +267,8 @@ Reflection critique(const EpisodeRecord& record, const CriticConfig& config, uin
                     uint64_t episode) {
   LAGEA_CHECK(record.length() > 0);
   Track track = measure(record, config);
-  Diagnosis d = record.success ? diagnose_success(record, track)
-                               : diagnose_failure(record, track, config);
+  Diagnosis d =
+      record.success ? diagnose_success(record, track) : diagnose_failure(record, track, config);
   // both draws always happen, so the stream does not depend on the outcome
   Rng rng = Rng::derive(seed, episode);
   bool wrong_code = rng.bernoulli(config.noise);
@@ -273,8 +286,8 @@ Reflection critique(const EpisodeRecord& record, const CriticConfig& config, uin
   r.key_frame_indices = clean_frames(d.key_frames, record.length());
   r.suggested_fix = record.success ? kNoFix : fix_for(d.code);
   r.confidence = d.confidence;
-  r.summary = fmt::format("The robot {} to {} because {}.",
-                          record.success ? "managed" : "failed", goal_phrase(record), d.reason);
+  r.summary = fmt::format("The robot {} to {} because {}.", record.success ? "managed" : "failed",
+                          goal_phrase(record), d.reason);
   return r;
 }
 

@@ -5,7 +5,7 @@
 namespace lagea::feedback {
 
 StepState step_state(const env::StepInfo& info) {
-  return {info.hand,         info.tcp,           info.object,         info.goal,
+  return {info.hand,           info.tcp,          info.object,         info.goal,
           info.finger_opening, info.num_contacts, info.object_grasped, info.success};
 }
 

@@ -26,16 +26,16 @@ struct StepState {
 };
 
 struct Frame {
-  int step = 0;        // the episode step it shows
+  int step = 0;  // the episode step it shows
   render::Image image;
 };
 
 struct EpisodeRecord {
-  std::string task;         // upstream id, e.g. "pick-place-v2"
-  std::string instruction;  // the task's language instruction
-  bool needs_grasp = false; // the task has a body to grasp (pick-place, push, peg...)
-  bool goal_for_hand = false;  // the goal is where the hand must go (reach), not the object
-  bool success = false;     // the outcome observed in the env (success at any step)
+  std::string task;              // upstream id, e.g. "pick-place-v2"
+  std::string instruction;       // the task's language instruction
+  bool needs_grasp = false;      // the task has a body to grasp (pick-place, push, peg...)
+  bool goal_for_hand = false;    // the goal is where the hand must go (reach), not the object
+  bool success = false;          // the outcome observed in the env (success at any step)
   std::vector<StepState> steps;  // (T), one per env step
   std::vector<Frame> frames;     // (N) sampled frames for a VLM, ascending steps
 

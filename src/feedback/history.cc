@@ -28,8 +28,10 @@ std::string History::digest(const std::string& task) const {
     }
     auto c = std::find_if(counts.begin(), counts.end(),
                           [&](const auto& p) { return p.first == r.primary_error.code; });
-    if (c == counts.end()) counts.emplace_back(r.primary_error.code, 1);
-    else ++c->second;
+    if (c == counts.end())
+      counts.emplace_back(r.primary_error.code, 1);
+    else
+      ++c->second;
   }
   std::stable_sort(counts.begin(), counts.end(),
                    [](const auto& a, const auto& b) { return a.second > b.second; });

@@ -27,7 +27,8 @@ json user_content(const Prompt& prompt) {
       parts.push_back({{"type", "text"}, {"text", part.text}});
       continue;
     }
-    std::string url = "data:image/png;base64," + net::base64_encode(render::encode_png(*part.image));
+    std::string url =
+        "data:image/png;base64," + net::base64_encode(render::encode_png(*part.image));
     parts.push_back({{"type", "image_url"}, {"image_url", {{"url", std::move(url)}}}});
   }
   return parts;
@@ -94,8 +95,8 @@ class OpenAiBackend final : public Backend {
         violations = std::move(parsed.violations);
       }
       for (const auto& v : violations) {
-        out.provenance.validation_errors.push_back(fmt::format("attempt {}: {}", attempt,
-                                                               v.to_string()));
+        out.provenance.validation_errors.push_back(
+            fmt::format("attempt {}: {}", attempt, v.to_string()));
       }
       if (config_.retry_with_errors && text && attempt < config_.max_attempts) {
         request["messages"].push_back({{"role", "assistant"}, {"content", *text}});

@@ -37,8 +37,7 @@ SchemaLimits limits_for(const EpisodeRecord& record) {
   return l;
 }
 
-Prompt build_prompt(const EpisodeRecord& record, const std::string& history_digest,
-                    bool freeform) {
+Prompt build_prompt(const EpisodeRecord& record, const std::string& history_digest, bool freeform) {
   Prompt p;
   std::vector<std::string> blocks;
   if (freeform) {
@@ -58,8 +57,8 @@ Prompt build_prompt(const EpisodeRecord& record, const std::string& history_dige
   }
   p.user.push_back({fmt::format("{}", fmt::join(blocks, "\n\n"))});
   if (!record.frames.empty()) {
-    p.user.push_back({fmt::format(fmt::runtime(text::kFramesIntro),
-                                  arg("count", record.frames.size()))});
+    p.user.push_back(
+        {fmt::format(fmt::runtime(text::kFramesIntro), arg("count", record.frames.size()))});
     for (const auto& f : record.frames) {
       p.user.push_back({fmt::format(fmt::runtime(text::kFrameLabel), arg("step", f.step))});
       p.user.push_back({"", &f.image});

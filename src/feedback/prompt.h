@@ -26,8 +26,7 @@ struct Prompt {
 // The checks a reply to this episode must pass (task, observed outcome, episode length).
 SchemaLimits limits_for(const EpisodeRecord& record);
 
-Prompt build_prompt(const EpisodeRecord& record, const std::string& history_digest,
-                    bool freeform);
+Prompt build_prompt(const EpisodeRecord& record, const std::string& history_digest, bool freeform);
 
 // The user text that asks for a corrected reply after `violations`.
 std::string retry_text(const std::vector<Violation>& violations);

@@ -57,7 +57,8 @@ const char* const kFreeform =
     "In two or three sentences, say what the robot did, what went wrong (if anything) and what it "
     "should do differently next time.";
 
-const char* const kFramesIntro = "The episode's {count} frames follow, in order, each labelled with its step:";
+const char* const kFramesIntro =
+    "The episode's {count} frames follow, in order, each labelled with its step:";
 
 const char* const kFrameLabel = "step {step}:";
 

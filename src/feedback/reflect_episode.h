@@ -11,10 +11,10 @@
 namespace lagea::feedback {
 
 struct ReflectOptions {
-  env::EnvConfig env;               // task, variant, seed
-  std::string policy = "expert";    // expert | random
-  std::string camera;               // "": the family's default (Meta-World: corner2, LaGEA's)
-  int frame_size = 256;             // frames sent to a VLM (reference resolution)
+  env::EnvConfig env;             // task, variant, seed
+  std::string policy = "expert";  // expert | random
+  std::string camera;             // "": the family's default (Meta-World: corner2, LaGEA's)
+  int frame_size = 256;           // frames sent to a VLM (reference resolution)
   FeedbackConfig feedback;
 };
 

@@ -69,11 +69,11 @@ ojson field_schema(const Field& f, const SchemaLimits& limits) {
               {"uniqueItems", true},
               {"items", {{"type", "string"}, {"enum", code_names(false)}}}};
     case Type::frame_list:
-      return {{"type", "array"},
-              {"minItems", limits.min_key_frames},
-              {"maxItems", limits.max_key_frames},
-              {"items",
-               {{"type", "integer"}, {"minimum", 0}, {"maximum", limits.episode_length - 1}}}};
+      return {
+          {"type", "array"},
+          {"minItems", limits.min_key_frames},
+          {"maxItems", limits.max_key_frames},
+          {"items", {{"type", "integer"}, {"minimum", 0}, {"maximum", limits.episode_length - 1}}}};
     case Type::text:
       return text_schema(limits);
     case Type::probability:
@@ -183,9 +183,8 @@ class Checker {
         continue;
       }
       // unsigned values above INT64_MAX read as negative here and are rejected the same way
-      int64_t k = v[i].is_number_unsigned() && v[i].get<uint64_t>() > INT64_MAX
-                      ? -1
-                      : v[i].get<int64_t>();
+      int64_t k =
+          v[i].is_number_unsigned() && v[i].get<uint64_t>() > INT64_MAX ? -1 : v[i].get<int64_t>();
       if (k < 0 || k >= limits_.episode_length) {
         add(ViolationKind::out_of_range, item,
             fmt::format("step {} is outside the episode (expected 0..{})", v[i].dump(),
@@ -209,12 +208,14 @@ class Checker {
 
   void primary_error(const json& v, const std::string& path) {
     if (!v.is_object()) {
-      add(ViolationKind::wrong_type, path, fmt::format("is {} (expected an object)", v.type_name()));
+      add(ViolationKind::wrong_type, path,
+          fmt::format("is {} (expected an object)", v.type_name()));
       return;
     }
     for (const auto& item : v.items()) {
       if (item.key() != kCode && item.key() != kExplanation) {
-        add(ViolationKind::unexpected_field, path + "/" + item.key(), "is not a primary_error field");
+        add(ViolationKind::unexpected_field, path + "/" + item.key(),
+            "is not a primary_error field");
       }
     }
     for (const char* sub : {kCode, kExplanation}) {
@@ -238,12 +239,24 @@ class Checker {
                           limits_.task));
         }
         return;
-      case Type::outcome: outcome(v, path); return;
-      case Type::primary_error: primary_error(v, path); return;
-      case Type::code_list: code_list(v, path); return;
-      case Type::frame_list: frame_list(v, path); return;
-      case Type::text: text(v, path); return;
-      case Type::probability: probability(v, path); return;
+      case Type::outcome:
+        outcome(v, path);
+        return;
+      case Type::primary_error:
+        primary_error(v, path);
+        return;
+      case Type::code_list:
+        code_list(v, path);
+        return;
+      case Type::frame_list:
+        frame_list(v, path);
+        return;
+      case Type::text:
+        text(v, path);
+        return;
+      case Type::probability:
+        probability(v, path);
+        return;
     }
   }
 
@@ -301,20 +314,34 @@ std::string_view unfence(std::string_view s) {
 
 const char* to_string(ViolationKind kind) {
   switch (kind) {
-    case ViolationKind::not_json: return "not_json";
-    case ViolationKind::not_object: return "not_object";
-    case ViolationKind::missing_field: return "missing_field";
-    case ViolationKind::unexpected_field: return "unexpected_field";
-    case ViolationKind::wrong_type: return "wrong_type";
-    case ViolationKind::empty_text: return "empty_text";
-    case ViolationKind::too_long: return "too_long";
-    case ViolationKind::unknown_code: return "unknown_code";
-    case ViolationKind::code_outcome_mismatch: return "code_outcome_mismatch";
-    case ViolationKind::duplicate: return "duplicate";
-    case ViolationKind::count: return "count";
-    case ViolationKind::out_of_range: return "out_of_range";
-    case ViolationKind::task_mismatch: return "task_mismatch";
-    case ViolationKind::outcome_mismatch: return "outcome_mismatch";
+    case ViolationKind::not_json:
+      return "not_json";
+    case ViolationKind::not_object:
+      return "not_object";
+    case ViolationKind::missing_field:
+      return "missing_field";
+    case ViolationKind::unexpected_field:
+      return "unexpected_field";
+    case ViolationKind::wrong_type:
+      return "wrong_type";
+    case ViolationKind::empty_text:
+      return "empty_text";
+    case ViolationKind::too_long:
+      return "too_long";
+    case ViolationKind::unknown_code:
+      return "unknown_code";
+    case ViolationKind::code_outcome_mismatch:
+      return "code_outcome_mismatch";
+    case ViolationKind::duplicate:
+      return "duplicate";
+    case ViolationKind::count:
+      return "count";
+    case ViolationKind::out_of_range:
+      return "out_of_range";
+    case ViolationKind::task_mismatch:
+      return "task_mismatch";
+    case ViolationKind::outcome_mismatch:
+      return "outcome_mismatch";
   }
   return "?";
 }
@@ -339,8 +366,8 @@ ParseResult parse_reflection(std::string_view text, const SchemaLimits& limits) 
   try {
     j = nlohmann::json::parse(unfence(text));
   } catch (const nlohmann::json::exception& e) {
-    result.violations.push_back({ViolationKind::not_json, "",
-                                 fmt::format("reply is not JSON ({})", e.what())});
+    result.violations.push_back(
+        {ViolationKind::not_json, "", fmt::format("reply is not JSON ({})", e.what())});
     return result;
   }
   result.violations = validate(j, limits);
@@ -366,7 +393,8 @@ nlohmann::ordered_json reflection_schema(const SchemaLimits& limits) {
 nlohmann::ordered_json to_json(const Reflection& r) {
   return {{"task", r.task},
           {"outcome", r.outcome},
-          {"primary_error", {{kCode, r.primary_error.code}, {kExplanation, r.primary_error.explanation}}},
+          {"primary_error",
+           {{kCode, r.primary_error.code}, {kExplanation, r.primary_error.explanation}}},
           {"secondary_factors", r.secondary_factors},
           {"key_frame_indices", r.key_frame_indices},
           {"suggested_fix", r.suggested_fix},

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
-
 #include <optional>
 #include <string>
 #include <string_view>
@@ -47,7 +46,7 @@ struct SchemaLimits {
   int episode_length = 500;      // key frames must lie in [0, episode_length)
   int min_key_frames = 1;        // the prompt asks for 1-3
   int max_key_frames = 3;
-  int max_text_chars = 1000;     // a sentence; longer text is a rambling model
+  int max_text_chars = 1000;  // a sentence; longer text is a rambling model
 };
 
 enum class ViolationKind {
@@ -61,17 +60,17 @@ enum class ViolationKind {
   unknown_code,
   code_outcome_mismatch,  // success code on a failure or vice versa
   duplicate,
-  count,                  // too few / too many key frames
-  out_of_range,           // confidence outside [0,1], frame outside the episode
+  count,         // too few / too many key frames
+  out_of_range,  // confidence outside [0,1], frame outside the episode
   task_mismatch,
-  outcome_mismatch,       // contradicts the outcome observed in the env
+  outcome_mismatch,  // contradicts the outcome observed in the env
 };
 const char* to_string(ViolationKind kind);
 
 struct Violation {
   ViolationKind kind;
-  std::string path;     // JSON pointer, e.g. "/primary_error/code"
-  std::string message;  // names the bad value and what was expected
+  std::string path;               // JSON pointer, e.g. "/primary_error/code"
+  std::string message;            // names the bad value and what was expected
   std::string to_string() const;  // "/path: message"
 };
 

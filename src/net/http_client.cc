@@ -29,8 +29,8 @@ void validate(const HttpConfig& c) {
     fail("http backoff {} s x{} max {} s (expected >= 0, multiplier >= 1)", c.backoff_initial_s,
          c.backoff_multiplier, c.backoff_max_s);
   }
-  if (c.max_response_bytes < 1) fail("http max_response_bytes = {} (expected >= 1)",
-                                     c.max_response_bytes);
+  if (c.max_response_bytes < 1)
+    fail("http max_response_bytes = {} (expected >= 1)", c.max_response_bytes);
 }
 
 template <typename Set>
@@ -60,12 +60,18 @@ struct AttemptResult {
 
 const char* to_string(HttpFailure failure) {
   switch (failure) {
-    case HttpFailure::none: return "none";
-    case HttpFailure::connection: return "connection";
-    case HttpFailure::timeout: return "timeout";
-    case HttpFailure::status: return "status";
-    case HttpFailure::too_large: return "too_large";
-    case HttpFailure::bad_json: return "bad_json";
+    case HttpFailure::none:
+      return "none";
+    case HttpFailure::connection:
+      return "connection";
+    case HttpFailure::timeout:
+      return "timeout";
+    case HttpFailure::status:
+      return "status";
+    case HttpFailure::too_large:
+      return "too_large";
+    case HttpFailure::bad_json:
+      return "bad_json";
   }
   return "?";
 }
@@ -155,8 +161,7 @@ HttpResponse HttpJsonClient::post_text(const std::string& path, std::string body
   httplib::Client client(scheme_host_);
   set_timeout([&](time_t s, time_t us) { client.set_connection_timeout(s, us); },
               config_.connect_timeout_s);
-  set_timeout([&](time_t s, time_t us) { client.set_read_timeout(s, us); },
-              config_.read_timeout_s);
+  set_timeout([&](time_t s, time_t us) { client.set_read_timeout(s, us); }, config_.read_timeout_s);
   set_timeout([&](time_t s, time_t us) { client.set_write_timeout(s, us); },
               config_.read_timeout_s);
   httplib::Request req;

@@ -4,9 +4,8 @@
 // bearer token and never appears in errors, logs or files.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace lagea::net {
@@ -47,11 +46,11 @@ const char* to_string(HttpFailure failure);
 
 struct HttpResponse {
   HttpFailure failure = HttpFailure::none;
-  int status = 0;         // last HTTP status, 0 if none arrived
-  nlohmann::json body;    // parsed body when failure == none
-  std::string error;      // one line for humans, empty on success; never contains the key
-  int attempts = 0;       // requests sent
-  double latency_s = 0;   // wall time of the whole call, waits included
+  int status = 0;        // last HTTP status, 0 if none arrived
+  nlohmann::json body;   // parsed body when failure == none
+  std::string error;     // one line for humans, empty on success; never contains the key
+  int attempts = 0;      // requests sent
+  double latency_s = 0;  // wall time of the whole call, waits included
 
   bool ok() const { return failure == HttpFailure::none; }
 };
@@ -66,8 +65,7 @@ class HttpJsonClient {
   // server failures: they are reported in the response. Thread-safe (one connection per call).
   HttpResponse post_json(const std::string& path, const nlohmann::json& body) const;
   // Same with key order kept (JSON Schemas for constrained decoding are order-sensitive).
-  HttpResponse post_json_ordered(const std::string& path,
-                                 const nlohmann::ordered_json& body) const;
+  HttpResponse post_json_ordered(const std::string& path, const nlohmann::ordered_json& body) const;
 
   // Same, but throws lagea::Error with the response's error line unless ok().
   nlohmann::json post_json_or_fail(const std::string& path, const nlohmann::json& body) const;

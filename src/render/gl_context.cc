@@ -84,10 +84,9 @@ struct OsMesaApi {
     static const OsMesaApi api = [] {
       void* lib = open_local(kOsMesaLibrary);
       if (!lib) fail("cannot open {}: {}", kOsMesaLibrary, dlerror());
-      return OsMesaApi{
-          symbol<decltype(&OSMesaCreateContextExt)>(lib, "OSMesaCreateContextExt"),
-          symbol<decltype(&OSMesaMakeCurrent)>(lib, "OSMesaMakeCurrent"),
-          symbol<decltype(&OSMesaDestroyContext)>(lib, "OSMesaDestroyContext")};
+      return OsMesaApi{symbol<decltype(&OSMesaCreateContextExt)>(lib, "OSMesaCreateContextExt"),
+                       symbol<decltype(&OSMesaMakeCurrent)>(lib, "OSMesaMakeCurrent"),
+                       symbol<decltype(&OSMesaDestroyContext)>(lib, "OSMesaDestroyContext")};
     }();
     return api;
   }
@@ -97,17 +96,30 @@ class EglContext final : public GlContext {
  public:
   EglContext() {
     const EglApi& egl = EglApi::get();
-    display_ = egl.get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    display_ =
+        egl.get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (display_ == EGL_NO_DISPLAY) fail("EGL surfaceless display unavailable");
     EGLint major = 0, minor = 0;
     if (!egl.initialize(display_, &major, &minor)) {
       fail("eglInitialize failed (error 0x{:x})", egl.get_error());
     }
-    const EGLint config_attribs[] = {EGL_RED_SIZE,   8, EGL_GREEN_SIZE,      8,
-                                     EGL_BLUE_SIZE,  8, EGL_ALPHA_SIZE,      8,
-                                     EGL_DEPTH_SIZE, 24, EGL_STENCIL_SIZE,   8,
-                                     EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                                     EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_NONE};
+    const EGLint config_attribs[] = {EGL_RED_SIZE,
+                                     8,
+                                     EGL_GREEN_SIZE,
+                                     8,
+                                     EGL_BLUE_SIZE,
+                                     8,
+                                     EGL_ALPHA_SIZE,
+                                     8,
+                                     EGL_DEPTH_SIZE,
+                                     24,
+                                     EGL_STENCIL_SIZE,
+                                     8,
+                                     EGL_RENDERABLE_TYPE,
+                                     EGL_OPENGL_BIT,
+                                     EGL_SURFACE_TYPE,
+                                     EGL_PBUFFER_BIT,
+                                     EGL_NONE};
     EGLConfig config;
     EGLint count = 0;
     if (!egl.choose_config(display_, config_attribs, &config, 1, &count) || count < 1) {
@@ -179,8 +191,10 @@ std::unique_ptr<GlContext> create_gl_context(const std::string& backend) {
   std::lock_guard<std::mutex> lock(backend_mutex);
   if (!process_backend.empty()) {
     if (backend != "auto" && backend != process_backend) {
-      fail("GL backend '{}' requested, but this process already renders with '{}' (MuJoCo "
-           "binds one OpenGL library per process)", backend, process_backend);
+      fail(
+          "GL backend '{}' requested, but this process already renders with '{}' (MuJoCo "
+          "binds one OpenGL library per process)",
+          backend, process_backend);
     }
     if (process_backend == "egl") return std::make_unique<EglContext>();
     return std::make_unique<OsMesaContext>();

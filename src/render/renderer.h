@@ -29,8 +29,8 @@ struct RenderOptions {
 struct FreeCamera {
   std::array<double, 3> lookat = {0, 0.6, 0.1};
   double distance = 1.5;
-  double azimuth = 90;    // degrees
-  double elevation = -30; // degrees
+  double azimuth = 90;     // degrees
+  double elevation = -30;  // degrees
 };
 
 class Renderer {

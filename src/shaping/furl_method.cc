@@ -1,5 +1,6 @@
-// FuRL (and furl-no-goal, without the goal image's ranking): projection heads aligned by ranking, reward r_task + vlm_scale * cos(z_t, z_y), relay RL.
-// The reward reuses the ranking update's forward pass (the heads before this update's step).
+// FuRL (and furl-no-goal, without the goal image's ranking): projection heads aligned by ranking,
+// reward r_task + vlm_scale * cos(z_t, z_y), relay RL. The reward reuses the ranking update's
+// forward pass (the heads before this update's step).
 #include <torch/torch.h>
 
 #include <optional>

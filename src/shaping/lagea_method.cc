@@ -179,8 +179,6 @@ class Lagea : public MethodBase {
 
 }  // namespace
 
-std::unique_ptr<Method> make_lagea(const MethodArgs& args) {
-  return std::make_unique<Lagea>(args);
-}
+std::unique_ptr<Method> make_lagea(const MethodArgs& args) { return std::make_unique<Lagea>(args); }
 
 }  // namespace lagea::shaping

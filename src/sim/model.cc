@@ -125,7 +125,8 @@ DataPtr make_data(const mjModel* model) {
     mjData* data = nullptr;
   } args{model};
   guard_mujoco(
-      "mj_makeData", [](void* p) {
+      "mj_makeData",
+      [](void* p) {
         auto* a = static_cast<Args*>(p);
         a->data = mj_makeData(a->model);
       },

@@ -9,14 +9,22 @@ namespace {
 
 const char* kind(mjtObj type) {
   switch (type) {
-    case mjOBJ_BODY: return "body";
-    case mjOBJ_SITE: return "site";
-    case mjOBJ_JOINT: return "joint";
-    case mjOBJ_GEOM: return "geom";
-    case mjOBJ_CAMERA: return "camera";
-    case mjOBJ_ACTUATOR: return "actuator";
-    case mjOBJ_EQUALITY: return "equality";
-    default: return "object";
+    case mjOBJ_BODY:
+      return "body";
+    case mjOBJ_SITE:
+      return "site";
+    case mjOBJ_JOINT:
+      return "joint";
+    case mjOBJ_GEOM:
+      return "geom";
+    case mjOBJ_CAMERA:
+      return "camera";
+    case mjOBJ_ACTUATOR:
+      return "actuator";
+    case mjOBJ_EQUALITY:
+      return "equality";
+    default:
+      return "object";
   }
 }
 

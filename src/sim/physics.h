@@ -30,7 +30,8 @@ class Physics {
   const mjData* data() const { return data_.get(); }
 
   // Advances up to n mj_step calls, stopping at the first that diverges (MuJoCo raised a
-  // bad-qacc/qvel/qpos warning and reset the state itself); steps nothing once diverged. Returns diverged().
+  // bad-qacc/qvel/qpos warning and reset the state itself); steps nothing once diverged. Returns
+  // diverged().
   bool step(int n = 1);
   // Whether a step diverged since the last reset(): the state is then meaningless until reset().
   bool diverged() const { return diverged_; }

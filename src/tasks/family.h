@@ -50,7 +50,7 @@ struct Family {
   std::string upstream_dir;          // sub-folder of --assets holding the upstream scenes
   std::vector<TaskFactory> tasks;    // in listing order
   EmbodimentFactory make_embodiment = nullptr;
-  NameResolver resolve = nullptr;    // null: canonical names only
+  NameResolver resolve = nullptr;  // null: canonical names only
 
   std::vector<std::string> task_names() const;
 };

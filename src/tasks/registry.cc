@@ -22,8 +22,8 @@ constexpr Family (*kBuiltin[])() = {
 void validate(const Family& f, const std::vector<std::unique_ptr<const Family>>& known) {
   if (f.name.empty()) fail("a task family needs a name");
   if (f.obs_dim < 1 || f.action_dim < 1 || f.horizon < 1 || f.substeps < 1) {
-    fail("family '{}': obs_dim {}, action_dim {}, horizon {} and substeps {} must be >= 1",
-         f.name, f.obs_dim, f.action_dim, f.horizon, f.substeps);
+    fail("family '{}': obs_dim {}, action_dim {}, horizon {} and substeps {} must be >= 1", f.name,
+         f.obs_dim, f.action_dim, f.horizon, f.substeps);
   }
   if (f.tasks.empty() || !f.make_embodiment) {
     fail("family '{}' needs tasks and an embodiment factory", f.name);

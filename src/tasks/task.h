@@ -23,12 +23,12 @@ namespace lagea::tasks {
 
 // What a task is, independent of any episode.
 struct TaskInfo {
-  std::string name;            // the family's canonical name, e.g. "reach-v2"
-  std::string family;          // the family that lists it, e.g. "metaworld"
-  std::string instruction;     // the LaGEA text instruction
-  std::string scene;           // our scene, relative to scenes/ (or absolute)
-  std::string upstream_scene;  // file in <assets>/<family upstream_dir>/; "" if there is none
-  Vec3 hand_init_pos{};        // where the embodiment puts the hand at reset
+  std::string name;               // the family's canonical name, e.g. "reach-v2"
+  std::string family;             // the family that lists it, e.g. "metaworld"
+  std::string instruction;        // the LaGEA text instruction
+  std::string scene;              // our scene, relative to scenes/ (or absolute)
+  std::string upstream_scene;     // file in <assets>/<family upstream_dir>/; "" if there is none
+  Vec3 hand_init_pos{};           // where the embodiment puts the hand at reset
   bool goal_is_for_hand = false;  // the goal is where the hand must go (reach), not an object
   bool needs_grasp = false;       // success needs the hand on an object (push, pick-place, peg)
 };

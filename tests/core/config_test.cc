@@ -36,8 +36,8 @@ struct OuterConfig {
 
 TEST(ConfigTest, OverridesParseEachType) {
   OuterConfig c;
-  apply_overrides(c, {"method=lagea", "verbose=true", "tau=0.5", "seed=7", "inner.lr=3e-4",
-                      "inner.batch=64"});
+  apply_overrides(
+      c, {"method=lagea", "verbose=true", "tau=0.5", "seed=7", "inner.lr=3e-4", "inner.batch=64"});
   EXPECT_EQ(c.method, "lagea");
   EXPECT_TRUE(c.verbose);
   EXPECT_FLOAT_EQ(c.tau, 0.5f);

@@ -27,7 +27,8 @@ TEST(EmbeddingCache, EmbedsEachTextOnceInOneBatch) {
   std::vector<std::string> first = {"Open a drawer.", "Reach a goal position.", "Open a drawer."};
   auto a = cache.text(first);
   ASSERT_EQ(encoder.calls.size(), 1u);
-  EXPECT_EQ(encoder.calls[0], (std::vector<std::string>{"Open a drawer.", "Reach a goal position."}));
+  EXPECT_EQ(encoder.calls[0],
+            (std::vector<std::string>{"Open a drawer.", "Reach a goal position."}));
   EXPECT_EQ(a.rows, 3);
   EXPECT_EQ(std::vector<float>(a.row(0).begin(), a.row(0).end()),
             std::vector<float>(a.row(2).begin(), a.row(2).end()));

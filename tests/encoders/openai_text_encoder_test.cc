@@ -26,7 +26,8 @@ TestReply embeddings_reply(const TestRequest& request, bool reverse) {
   const auto& input = body["input"];
   for (size_t i = 0; i < input.size(); ++i) {
     const size_t k = reverse ? input.size() - 1 - i : i;
-    data.push_back({{"object", "embedding"}, {"index", k},
+    data.push_back({{"object", "embedding"},
+                    {"index", k},
                     {"embedding", vector_of(input[k].get<std::string>())}});
   }
   return {.body = nlohmann::json{{"object", "list"}, {"data", data}}.dump()};
@@ -98,12 +99,12 @@ TEST(OpenAiTextEncoder, ServerDownIsAnError) {
 
 TEST(OpenAiTextEncoder, MalformedRepliesAreErrors) {
   const std::vector<std::string> bodies = {
-      R"({"object":"list"})",                                       // no data
-      R"({"data":[{"index":0}]})",                                  // no embedding
-      R"({"data":[{"index":3,"embedding":[1,2]}]})",                // index out of range
-      R"({"data":[{"index":0,"embedding":["x"]}]})",                // not a number
-      R"({"data":[{"index":0,"embedding":[]}]})",                   // empty vector
-      R"({"data":[{"index":"zero","embedding":[1]}]})",             // index of the wrong type
+      R"({"object":"list"})",                            // no data
+      R"({"data":[{"index":0}]})",                       // no embedding
+      R"({"data":[{"index":3,"embedding":[1,2]}]})",     // index out of range
+      R"({"data":[{"index":0,"embedding":["x"]}]})",     // not a number
+      R"({"data":[{"index":0,"embedding":[]}]})",        // empty vector
+      R"({"data":[{"index":"zero","embedding":[1]}]})",  // index of the wrong type
   };
   for (const auto& body : bodies) {
     auto server = TestServer::sequence({{.body = body}});

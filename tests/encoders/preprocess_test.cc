@@ -42,10 +42,11 @@ TEST(Preprocess, CentreCropDropsTheSides) {
       p[2] = 0;
     }
   }
-  auto centre = preprocess(std::span(&image, 1), {.crop = "centre", .size = 2, .normalise = "unit"});
+  auto centre =
+      preprocess(std::span(&image, 1), {.crop = "centre", .size = 2, .normalise = "unit"});
   for (int k = 0; k < 4; ++k) {
-    EXPECT_FLOAT_EQ(centre[k], 0.0f);         // no red
-    EXPECT_FLOAT_EQ(centre[8 + k], 1.0f);     // all blue
+    EXPECT_FLOAT_EQ(centre[k], 0.0f);      // no red
+    EXPECT_FLOAT_EQ(centre[8 + k], 1.0f);  // all blue
   }
   auto whole = preprocess(std::span(&image, 1), {.crop = "none", .size = 2, .normalise = "unit"});
   EXPECT_GT(whole[0], 0.2f);  // the red band leaks in without the crop
@@ -70,7 +71,8 @@ TEST(Preprocess, RampStaysMonotoneWhenResized) {
     for (int x = 0; x < 40; ++x) image.rgb[3 * (y * 40 + x)] = static_cast<uint8_t>(x * 6);
   }
   for (int size : {7, 40, 64}) {
-    auto out = preprocess(std::span(&image, 1), {.crop = "none", .size = size, .normalise = "unit"});
+    auto out =
+        preprocess(std::span(&image, 1), {.crop = "none", .size = size, .normalise = "unit"});
     for (int y = 0; y < size; ++y) {
       for (int x = 1; x < size; ++x) EXPECT_GE(out[y * size + x], out[y * size + x - 1]);
     }

@@ -41,7 +41,7 @@ TEST(Probe, PixelsTrackTheSyntheticProgress) {
   auto encoder = make_image_encoder({.spec = "pixels"});
   const auto score = score_encoder(*encoder, synthetic_data());
   EXPECT_EQ(score.spec, "pixels");
-  EXPECT_EQ(score.frames, 21);  // 10 + 10 frames and one goal image
+  EXPECT_EQ(score.frames, 21);     // 10 + 10 frames and one goal image
   EXPECT_GT(score.spearman, 0.8);  // far-off squares are all about equally unlike the goal
   EXPECT_GT(score.auc, 0.9);
   EXPECT_GE(score.ms_per_frame, 0.0);

@@ -27,8 +27,7 @@ TEST(HashTextEncoder, UnitVectorsOfTheConfiguredDim) {
 
 TEST(HashTextEncoder, DeterministicAcrossInstances) {
   std::vector<std::string> texts = {"Insert the peg into the side hole.", "failed_grasp"};
-  EXPECT_EQ(make_text_encoder({})->embed(texts).values,
-            make_text_encoder({})->embed(texts).values);
+  EXPECT_EQ(make_text_encoder({})->embed(texts).values, make_text_encoder({})->embed(texts).values);
 }
 
 TEST(HashTextEncoder, SharedWordsAndStemsAreCloser) {
@@ -40,8 +39,8 @@ TEST(HashTextEncoder, SharedWordsAndStemsAreCloser) {
 
 TEST(HashTextEncoder, CaseAndPunctuationDoNotMatterButWordOrderDoes) {
   auto encoder = make_text_encoder({});
-  auto e = encoder->embed(std::vector<std::string>{"Push the puck.", "push THE puck",
-                                                   "the puck push"});
+  auto e =
+      encoder->embed(std::vector<std::string>{"Push the puck.", "push THE puck", "the puck push"});
   EXPECT_NEAR(cosine(e.row(0), e.row(1)), 1.0, 1e-6);
   EXPECT_LT(cosine(e.row(0), e.row(2)), 0.99);  // same words, different bigrams
   EXPECT_GT(cosine(e.row(0), e.row(2)), 0.5);

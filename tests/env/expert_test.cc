@@ -41,7 +41,8 @@ TEST_P(ExpertTest, GoalImageIsTheFirstSuccessFrame) {
 INSTANTIATE_TEST_SUITE_P(AllTasks, ExpertTest, ::testing::ValuesIn(tasks::task_names()),
                          [](const auto& info) {
                            std::string name = info.param;
-                           for (char& ch : name) if (ch == '-') ch = '_';
+                           for (char& ch : name)
+                             if (ch == '-') ch = '_';
                            return name;
                          });
 

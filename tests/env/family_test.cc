@@ -59,7 +59,7 @@ TEST_F(FamilyTest, EnvironmentTakesTheFamilysSpec) {
   const double t0 = env.physics().data()->time;
   Step s = env.step(std::vector<float>{1, 0});
   EXPECT_NEAR(env.physics().data()->time - t0, 4 * env.physics().model()->opt.timestep, 1e-12);
-  EXPECT_GT(s.obs[0], first.obs[0]);  // pushed along +x
+  EXPECT_GT(s.obs[0], first.obs[0]);                              // pushed along +x
   EXPECT_THROW(env.step(std::vector<float>{0, 0, 0, 0}), Error);  // Meta-World's size
   for (int t = 2; t <= env.horizon(); ++t) s = env.step(std::vector<float>{0, 0});
   EXPECT_TRUE(s.truncated);

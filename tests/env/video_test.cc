@@ -1,12 +1,12 @@
 // GIF output: a valid file with the frames written.
-#include <gtest/gtest.h>
+#include "env/video.h"
 
 #include <gif_lib.h>
+#include <gtest/gtest.h>
 
 #include <filesystem>
 
 #include "core/error.h"
-#include "env/video.h"
 
 namespace lagea::env {
 namespace {

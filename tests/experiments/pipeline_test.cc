@@ -2,10 +2,6 @@
 // action, the feedback written into an episode's rows, what each key-frame mode does to the
 // weights, the method's reward and statistics, and every method and ablation switch through the
 // whole training loop.
-#include "experiments/feedback_channel.h"
-#include "experiments/frame_encoder.h"
-#include "experiments/method_runner.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,6 +14,9 @@
 #include <set>
 
 #include "encoders/image_encoder.h"
+#include "experiments/feedback_channel.h"
+#include "experiments/frame_encoder.h"
+#include "experiments/method_runner.h"
 #include "experiments/trainer.h"
 #include "learn/sac.h"
 #include "run_columns.h"
@@ -105,9 +104,13 @@ class Driver {
                 config_.replay.capacity),
         rng_(7) {
     if (!method_.spec().inputs.feedback) return;
-    FeedbackChannelOptions o{config_.delivery, config_.feedback,
-                             config_.shaping.key_frames.mode == "vlm", frames_.camera(),
-                             frames_.dim(), dir / "feedback.jsonl", 12};
+    FeedbackChannelOptions o{config_.delivery,
+                             config_.feedback,
+                             config_.shaping.key_frames.mode == "vlm",
+                             frames_.camera(),
+                             frames_.dim(),
+                             dir / "feedback.jsonl",
+                             12};
     channel_.emplace(o, *env_, method_.method(), *method_.texts(), env_->instruction());
   }
 
@@ -295,7 +298,8 @@ TEST(MethodRunner, RewardIsFiniteAndStatsAreNamed) {
   std::vector<float> reward(32);
   std::vector<double> stats = d.update(batch, 1000, reward);  // with the heads' own statistics
   for (float r : reward) EXPECT_TRUE(std::isfinite(r));
-  for (const char* name : {"r_goal", "r_fb", "alpha_fb", "rho", "progress", "loss_bce", "loss_nce"}) {
+  for (const char* name :
+       {"r_goal", "r_fb", "alpha_fb", "rho", "progress", "loss_bce", "loss_nce"}) {
     EXPECT_TRUE(std::isfinite(d.stat(stats, name))) << name;
   }
   std::vector<double> counts(FeedbackChannel::columns().size());

@@ -22,8 +22,9 @@ std::string error_of(const std::vector<std::string>& sets) {
 // reach only relay's plain agent: refused, not silently ignored.
 TEST(RunConfig, DenseRewardIsForSacOnly) {
   EXPECT_EQ(error_of({"train.method=sac", "env.reward=dense"}), "");
-  EXPECT_NE(error_of({"train.method=furl", "env.reward=dense"}).find("oracle baseline of method sac"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of({"train.method=furl", "env.reward=dense"}).find("oracle baseline of method sac"),
+      std::string::npos);
 }
 
 TEST(RunConfig, MethodsAreTheTablesAndOldKeysPointToTheirNewNames) {

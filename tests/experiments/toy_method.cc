@@ -27,7 +27,9 @@ class Toy : public MethodBase {
 }  // namespace
 
 void register_toy_method() {
-  register_method({"toy", "task reward + 0.1 * mean frame embedding (a test)", {.frames = true},
+  register_method({"toy",
+                   "task reward + 0.1 * mean frame embedding (a test)",
+                   {.frames = true},
                    [](const MethodArgs& args) { return std::make_unique<Toy>(args); }});
 }
 

@@ -147,7 +147,8 @@ TEST_F(TrainerTest, DivergenceEndsTheEpisodeNotTheRun) {
   }
   EXPECT_GE(diverged, 3);
   EXPECT_EQ(r.diverged_episodes, diverged);
-  EXPECT_NE(read_file(RunDir{root_ / "run"}.summary()).find(fmt::format("\"diverged_episodes\": {}", diverged)),
+  EXPECT_NE(read_file(RunDir{root_ / "run"}.summary())
+                .find(fmt::format("\"diverged_episodes\": {}", diverged)),
             std::string::npos);
 }
 

@@ -1,9 +1,8 @@
-#include "feedback/builtin_critic.h"
-
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 
+#include "feedback/builtin_critic.h"
 #include "feedback/prompt.h"
 #include "feedback/taxonomy.h"
 #include "synthetic_episode.h"
@@ -48,7 +47,8 @@ TEST(BuiltinCritic, GripperNeverClosingIsAFailedGrasp) {
   EXPECT_EQ(out.primary_error.code, codes::kFailedGrasp) << out.primary_error.explanation;
   EXPECT_NE(out.primary_error.explanation.find("never closed"), std::string::npos);
   // the decisive moment: the hand at the object where it should have closed (steps ~50-58)
-  EXPECT_TRUE(near_any(out.key_frame_indices, 56, 8)) << ::testing::PrintToString(out.key_frame_indices);
+  EXPECT_TRUE(near_any(out.key_frame_indices, 56, 8))
+      << ::testing::PrintToString(out.key_frame_indices);
 }
 
 TEST(BuiltinCritic, CarryingBesideTheGoalIsDrift) {
@@ -61,11 +61,13 @@ TEST(BuiltinCritic, CarryingBesideTheGoalIsDrift) {
   double best = 1e9;
   for (int t = 0; t < r.length(); ++t) {
     const auto& s = r.steps[t];
-    double d = std::hypot(s.object[0] - s.goal[0], s.object[1] - s.goal[1], s.object[2] - s.goal[2]);
+    double d =
+        std::hypot(s.object[0] - s.goal[0], s.object[1] - s.goal[1], s.object[2] - s.goal[2]);
     if (d < best) best = d, closest = t;
   }
   ASSERT_GT(closest, 100);
-  EXPECT_TRUE(near_any(out.key_frame_indices, closest, 2)) << ::testing::PrintToString(out.key_frame_indices);
+  EXPECT_TRUE(near_any(out.key_frame_indices, closest, 2))
+      << ::testing::PrintToString(out.key_frame_indices);
 }
 
 TEST(BuiltinCritic, StoppingShortOnCourseIsInsufficientForce) {
@@ -133,7 +135,8 @@ TEST(BuiltinCritic, NoiseChangesCodesAtTheRequestedRate) {
   EXPECT_NEAR(static_cast<double>(wrong) / n, 0.3, 0.07);
   // noise never turns a success into a failure code
   auto s = pick_place();
-  for (int e = 0; e < 50; ++e) EXPECT_EQ(critic(s, {.noise = 1.0}, e).primary_error.code, codes::kGoodGrasp);
+  for (int e = 0; e < 50; ++e)
+    EXPECT_EQ(critic(s, {.noise = 1.0}, e).primary_error.code, codes::kGoodGrasp);
 }
 
 TEST(FrameSteps, UniformWithEndpoints) {

@@ -1,11 +1,10 @@
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <fmt/format.h>
 
 #include "core/error.h"
 #include "feedback/backend.h"
@@ -17,12 +16,13 @@
 namespace lagea::feedback {
 namespace {
 
-using nlohmann::json;
 using net::TestReply;
 using net::TestServer;
+using nlohmann::json;
 
 std::string chat(const std::string& content) {
-  return json{{"choices", {{{"index", 0}, {"message", {{"role", "assistant"}, {"content", content}}}}}}}
+  return json{
+      {"choices", {{{"index", 0}, {"message", {{"role", "assistant"}, {"content", content}}}}}}}
       .dump();
 }
 
@@ -85,15 +85,16 @@ TEST(OpenAiBackend, ValidReflectionWithFramesAndSchema) {
     if (part["type"] != "image_url") continue;
     ++images;
     // base64 of the PNG signature
-    EXPECT_TRUE(part["image_url"]["url"].get<std::string>().starts_with("data:image/png;base64,iVBORw0KGgo"));
+    EXPECT_TRUE(part["image_url"]["url"].get<std::string>().starts_with(
+        "data:image/png;base64,iVBORw0KGgo"));
   }
   EXPECT_EQ(images, 4);
   EXPECT_NE(requests[0].body.find("step 199:"), std::string::npos);
 }
 
 TEST(OpenAiBackend, InvalidJsonIsRetriedWithTheErrors) {
-  auto server = TestServer::sequence({{.body = chat("Sure! The robot failed.")},
-                                      {.body = chat(valid_reply().dump())}});
+  auto server = TestServer::sequence(
+      {{.body = chat("Sure! The robot failed.")}, {.body = chat(valid_reply().dump())}});
   FeedbackResult r = reflect(*server);
   ASSERT_TRUE(r.ok()) << r.failure;
   EXPECT_EQ(r.provenance.attempts, 2);
@@ -151,8 +152,8 @@ TEST(OpenAiBackend, PersistentServerErrorIsNoFeedback) {
 }
 
 TEST(OpenAiBackend, ConnectionRefusedIsNoFeedback) {
-  auto backend = make_openai_backend("http://127.0.0.1:" + std::to_string(net::unused_port()) + "/v1",
-                                     fast_config());
+  auto backend = make_openai_backend(
+      "http://127.0.0.1:" + std::to_string(net::unused_port()) + "/v1", fast_config());
   FeedbackResult r = backend->reflect(record_with_frames(), "", 0);
   EXPECT_FALSE(r.ok());
   EXPECT_NE(r.failure.find("no response"), std::string::npos) << r.failure;
@@ -179,8 +180,8 @@ TEST(OpenAiBackend, HugeBodyIsNoFeedback) {
 }
 
 TEST(OpenAiBackend, ReplyWithoutContentIsAViolation) {
-  auto server = TestServer::sequence({{.body = R"({"choices": []})"},
-                                      {.body = chat(valid_reply().dump())}});
+  auto server =
+      TestServer::sequence({{.body = R"({"choices": []})"}, {.body = chat(valid_reply().dump())}});
   FeedbackResult r = reflect(*server);
   ASSERT_TRUE(r.ok()) << r.failure;
   EXPECT_EQ(r.provenance.attempts, 2);
@@ -245,7 +246,8 @@ TEST(Backends, SpecSelectsTheBackend) {
   EXPECT_EQ(r.provenance.source, "builtin critic");
   EXPECT_EQ(r.provenance.attempts, 1);
   c.mode = "freeform";
-  FeedbackResult f = make_backend(c, 1)->reflect(testing::pick_place({.close_gripper = false}), "", 0);
+  FeedbackResult f =
+      make_backend(c, 1)->reflect(testing::pick_place({.close_gripper = false}), "", 0);
   EXPECT_NE(f.free_text.find("never closed"), std::string::npos) << f.free_text;
   EXPECT_EQ(f.provenance.source, "builtin critic");
   c.vlm = "gpt:http://x";
@@ -261,10 +263,14 @@ TEST(Prompt, FollowsThePapersOrder) {
   EpisodeRecord r = record_with_frames();
   Prompt p = build_prompt(r, "2 of the last 10: ...", false);
   const std::string& t = p.user[0].text;
-  std::vector<size_t> at = {t.find("\"door-open-v2\""), t.find("\"button-press-topdown-v2\""),
-                            t.find("task: pick-place-v2"), t.find("observed outcome: failure"),
-                            t.find("2 of the last 10"), t.find("wrong_object:"),
-                            t.find("Cite 1 to 3 key frames"), t.find("JSON Schema"),
+  std::vector<size_t> at = {t.find("\"door-open-v2\""),
+                            t.find("\"button-press-topdown-v2\""),
+                            t.find("task: pick-place-v2"),
+                            t.find("observed outcome: failure"),
+                            t.find("2 of the last 10"),
+                            t.find("wrong_object:"),
+                            t.find("Cite 1 to 3 key frames"),
+                            t.find("JSON Schema"),
                             t.find("one sentence")};
   for (size_t i = 0; i < at.size(); ++i) {
     ASSERT_NE(at[i], std::string::npos) << i;

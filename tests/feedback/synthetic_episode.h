@@ -7,10 +7,10 @@
 namespace lagea::feedback::testing {
 
 struct ScriptOptions {
-  bool close_gripper = true;  // false: the gripper never closes (expected failed_grasp)
-  bool side_approach = false; // come in horizontally at object height
-  int slip_at = -1;           // >= 0: the object falls out of the gripper at this step
-  Vec3 target_offset{};       // carry the object to goal + offset (beside the goal: drift)
+  bool close_gripper = true;   // false: the gripper never closes (expected failed_grasp)
+  bool side_approach = false;  // come in horizontally at object height
+  int slip_at = -1;            // >= 0: the object falls out of the gripper at this step
+  Vec3 target_offset{};        // carry the object to goal + offset (beside the goal: drift)
 };
 
 inline constexpr int kLength = 200;
@@ -39,18 +39,22 @@ inline EpisodeRecord pick_place(const ScriptOptions& o = {}) {
     StepState s;
     s.goal = goal;
     if (o.side_approach) {
-      s.tcp = t < 40 ? lerp(start_hand, side, t / 40.0) : lerp(side, object0, std::min(1.0, (t - 40) / 18.0));
+      s.tcp = t < 40 ? lerp(start_hand, side, t / 40.0)
+                     : lerp(side, object0, std::min(1.0, (t - 40) / 18.0));
       s.tcp[1] -= 0.03;  // closes just in front of the puck, never around it
     } else {
-      s.tcp = t < 40 ? lerp(start_hand, above, t / 40.0) : lerp(above, object0, std::min(1.0, (t - 40) / 18.0));
+      s.tcp = t < 40 ? lerp(start_hand, above, t / 40.0)
+                     : lerp(above, object0, std::min(1.0, (t - 40) / 18.0));
     }
     if (t >= 70) s.tcp = lerp(object0, target, std::min(1.0, (t - 70) / 80.0));
     bool closed = o.close_gripper && t >= kCloseStep;
     s.finger_opening = closed ? 0.45 : 1.0;
     if (closed && t == kCloseStep && !o.side_approach) held = true;
     if (o.slip_at >= 0 && t >= o.slip_at) held = false;
-    if (held) object = s.tcp;
-    else if (object[2] > object0[2]) object[2] = std::max(object0[2], object[2] - 0.02);
+    if (held)
+      object = s.tcp;
+    else if (object[2] > object0[2])
+      object[2] = std::max(object0[2], object[2] - 0.02);
     s.object = object;
     s.hand = {s.tcp[0], s.tcp[1], s.tcp[2] + 0.05};
     s.object_grasped = held;

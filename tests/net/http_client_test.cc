@@ -47,9 +47,8 @@ TEST(HttpJsonClient, RetriesServerErrorsThenSucceeds) {
 }
 
 TEST(HttpJsonClient, RateLimitBacksOffAndHonoursRetryAfter) {
-  auto server = TestServer::sequence({{.status = 429, .headers = {{"Retry-After", "0"}}},
-                                      {.status = 429},
-                                      {.body = "[1]"}});
+  auto server = TestServer::sequence(
+      {{.status = 429, .headers = {{"Retry-After", "0"}}}, {.status = 429}, {.body = "[1]"}});
   HttpConfig c = fast_config();
   c.backoff_initial_s = 0.5;
   c.backoff_max_s = 0.5;

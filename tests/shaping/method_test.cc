@@ -1,6 +1,4 @@
 // The methods behind make_method on synthetic embeddings: conventions, switches, learning.
-#include "shaping/methods.h"
-
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
@@ -8,6 +6,7 @@
 #include <numeric>
 
 #include "core/error.h"
+#include "shaping/methods.h"
 #include "shaping/ranking.h"
 
 namespace lagea::shaping {
@@ -70,9 +69,7 @@ void save(const Method& m, const std::string& path) {
 void load(Method& m, const std::string& path) { m.restore(learn::ArchiveReader(path), "method"); }
 
 // mean <z_t, z_f> on success rows minus failure rows, as reported by lagea
-double gap(Method& m, const Batch& b) {
-  return m.update(b, 0).stats.get("discrimination_gap");
-}
+double gap(Method& m, const Batch& b) { return m.update(b, 0).stats.get("discrimination_gap"); }
 
 TEST(MakeMethod, EveryNameBuildsAndUnknownIsAnError) {
   World w;
@@ -163,7 +160,7 @@ TEST(Lagea, UpdateReportsFiniteRewardAndStatistics) {
                           "rho", "progress", "discrimination_gap"}) {
     EXPECT_TRUE(std::isfinite(r.stats.get(key))) << key;
   }
-  EXPECT_FALSE(r.stats.reported("loss_sym"));  // before step 25,000
+  EXPECT_FALSE(r.stats.reported("loss_sym"));            // before step 25,000
   EXPECT_THROW(r.stats.get("positives"), lagea::Error);  // furl's column, not lagea's
 }
 
@@ -196,8 +193,7 @@ TEST(Lagea, HeadsTrainOnEveryKthUpdate) {
   c.heads.every = 2;
   auto m = make("lagea", w, c);
   Batch b = w.batch(16, 0.5f, *m);
-  for (int i = 0; i < 4; ++i)
-    EXPECT_EQ(m->update(b, i).stats.reported("loss_bce"), i % 2 == 0);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(m->update(b, i).stats.reported("loss_bce"), i % 2 == 0);
   c.heads.every = 0;
   EXPECT_THROW(make_method("lagea", c, kDims, 0), lagea::Error);
 }

@@ -25,7 +25,8 @@ TEST(PhysicsTest, BrokenXmlIsAClearErrorWithMujocosMessage) {
   } catch (const Error& e) {
     std::string msg = e.what();
     EXPECT_NE(msg.find("cannot load in-memory XML"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("XML_ERROR_MISMATCHED_ELEMENT"), std::string::npos) << msg;  // MuJoCo's own words
+    EXPECT_NE(msg.find("XML_ERROR_MISMATCHED_ELEMENT"), std::string::npos)
+        << msg;  // MuJoCo's own words
   }
 }
 

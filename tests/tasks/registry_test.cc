@@ -1,9 +1,10 @@
 // The registry: Meta-World is the built-in family, every task is reachable under all accepted
 // spellings; unknown names and incomplete families are clear errors.
+#include "tasks/registry.h"
+
 #include <gtest/gtest.h>
 
 #include "core/error.h"
-#include "tasks/registry.h"
 
 namespace lagea::tasks {
 namespace {

@@ -15,8 +15,8 @@ namespace {
 // Puts the tool centre point at `target` by moving the hand's free joint.
 void put_tcp(Scene& scene, const Vec3& target) {
   scene.physics->forward();
-  const Vec3 offset = mw::sub(scene.embodiment->tcp(*scene.physics),
-                              scene.embodiment->hand(*scene.physics));
+  const Vec3 offset =
+      mw::sub(scene.embodiment->tcp(*scene.physics), scene.embodiment->hand(*scene.physics));
   const Vec3 hand = mw::sub(target, offset);
   set_qpos(scene, "hand_free", {hand[0], hand[1], hand[2]});
 }

@@ -22,8 +22,8 @@ const testing::SuccessCase* find_case(const std::string& task) {
 
 TEST_P(SuccessTest, HandPlacedStates) {
   const auto* success_case = find_case(GetParam());
-  ASSERT_NE(success_case, nullptr) << "add a hand-placed case for " << GetParam()
-                                   << " to tests/tasks/success_cases.cc";
+  ASSERT_NE(success_case, nullptr)
+      << "add a hand-placed case for " << GetParam() << " to tests/tasks/success_cases.cc";
   auto task = make_task(GetParam());
   const auto path = std::filesystem::path(LAGEA_SCENE_DIR) / task->info().scene;
   const auto loaded = sim::load_model_file(path.string());
@@ -48,7 +48,8 @@ TEST_P(SuccessTest, HandPlacedStates) {
 INSTANTIATE_TEST_SUITE_P(AllTasks, SuccessTest, ::testing::ValuesIn(task_names()),
                          [](const auto& info) {
                            std::string name = info.param;
-                           for (char& ch : name) if (ch == '-') ch = '_';
+                           for (char& ch : name)
+                             if (ch == '-') ch = '_';
                            return name;
                          });
 

@@ -67,8 +67,6 @@ class ButtonPressTopdown final : public Task {
 
 }  // namespace
 
-std::unique_ptr<Task> make_button_press_topdown() {
-  return std::make_unique<ButtonPressTopdown>();
-}
+std::unique_ptr<Task> make_button_press_topdown() { return std::make_unique<ButtonPressTopdown>(); }
 
 }  // namespace lagea::tasks

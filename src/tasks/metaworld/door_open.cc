@@ -17,16 +17,16 @@ constexpr double kThreshold = 0.08;
 // (negative towards the robot, positive into the safe), rotated with the door. It pulls the door
 // open by hooking the closed fingers behind the handle bar until the hand box (y >= 0.4) gets in
 // the way, lifts over the door's top edge and pushes its inside face on to the goal angle.
-constexpr double kHookAlongBar = 0.02;   // hook this far out along the bar from its centre
-constexpr double kHookGap = 0.055;       // hook this far behind the bar's centre, towards the door
-constexpr double kInsideN = 0.08;        // drop this far off the inside face (upstream's wrist
-                                         // is wider than the fingers and must clear the door)
-constexpr double kPushN = 0.028;         // push point off the face: the probe's half-width
-constexpr double kInsideS = 0.65;        // push the inside face at this fraction of the handle's s
-constexpr double kSwitchAngle = -0.75;   // hook until here, then push from inside
-constexpr double kLeadArc = 0.05;        // the target runs this far ahead along the door's arc
-constexpr double kHover = 0.12;          // above the handle, clear of the bar
-constexpr double kOverDoor = 0.21;       // above the handle's height, clear of the door's top
+constexpr double kHookAlongBar = 0.02;  // hook this far out along the bar from its centre
+constexpr double kHookGap = 0.055;      // hook this far behind the bar's centre, towards the door
+constexpr double kInsideN = 0.08;       // drop this far off the inside face (upstream's wrist
+                                        // is wider than the fingers and must clear the door)
+constexpr double kPushN = 0.028;        // push point off the face: the probe's half-width
+constexpr double kInsideS = 0.65;       // push the inside face at this fraction of the handle's s
+constexpr double kSwitchAngle = -0.75;  // hook until here, then push from inside
+constexpr double kLeadArc = 0.05;       // the target runs this far ahead along the door's arc
+constexpr double kHover = 0.12;         // above the handle, clear of the bar
+constexpr double kOverDoor = 0.21;      // above the handle's height, clear of the door's top
 
 class DoorOpen final : public Task {
  public:
@@ -113,8 +113,8 @@ class DoorOpen final : public Task {
 Action DoorOpen::hook(const Scene& scene, const Frame& f, const Vec3& tcp, double z) const {
   const double s = handle_s_ + kHookAlongBar, n = handle_n_ + kHookGap;
   const auto [ts, tn] = f.local(tcp);
-  const bool hooked = std::abs(ts - s) < 0.04 && tn > handle_n_ + 0.01 && tn < 0.0 &&
-                      std::abs(tcp[2] - z) < 0.025;
+  const bool hooked =
+      std::abs(ts - s) < 0.04 && tn > handle_n_ + 0.01 && tn < 0.0 && std::abs(tcp[2] - z) < 0.025;
   if (hooked) return mw::steer(scene, f.world(s, n, f.angle - kLeadArc / s, z), 1.0f);
   return mw::descend_onto(scene, f.world(s, n, f.angle, z), kHover, 1.0f);
 }

@@ -7,10 +7,10 @@ namespace lagea::tasks {
 namespace {
 
 constexpr double kThreshold = 0.065;
-constexpr double kStart = -0.15;   // upstream: the drawer starts pulled out
-constexpr double kHover = 0.11;    // pads clear the drawer's top edge
-constexpr double kFront = 0.06;    // line up this far in front of the handle point
-constexpr double kContact = 0.027; // tcp to handle point when the probe touches our bar
+constexpr double kStart = -0.15;    // upstream: the drawer starts pulled out
+constexpr double kHover = 0.11;     // pads clear the drawer's top edge
+constexpr double kFront = 0.06;     // line up this far in front of the handle point
+constexpr double kContact = 0.027;  // tcp to handle point when the probe touches our bar
 
 class DrawerClose final : public mw::DrawerTask {
  public:

@@ -6,10 +6,10 @@ namespace lagea::tasks {
 namespace {
 
 constexpr double kThreshold = 0.03;
-constexpr double kHover = 0.1;    // pads clear the bar by 4 cm
-constexpr double kAimY = 0.005;   // between our bar (at the handle point) and upstream's (+0.01)
-constexpr double kContact = 0.035; // tcp in front of our bar when the rear pad pulls it
-constexpr double kOvershoot = 0.01; // pull the handle this far past the goal (our end stop)
+constexpr double kHover = 0.1;       // pads clear the bar by 4 cm
+constexpr double kAimY = 0.005;      // between our bar (at the handle point) and upstream's (+0.01)
+constexpr double kContact = 0.035;   // tcp in front of our bar when the rear pad pulls it
+constexpr double kOvershoot = 0.01;  // pull the handle this far past the goal (our end stop)
 
 class DrawerOpen final : public mw::DrawerTask {
  public:

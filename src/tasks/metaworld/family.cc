@@ -1,9 +1,10 @@
 // Meta-World (v2, MT10) as a task family: upstream's spaces, horizon, frame skip, cameras and
 // naming scheme, the Sawyer embodiment and the ten tasks.
+#include "tasks/family.h"
+
 #include <algorithm>
 
 #include "core/error.h"
-#include "tasks/family.h"
 #include "tasks/metaworld/common.h"
 #include "tasks/metaworld/sawyer.h"
 
@@ -33,8 +34,10 @@ bool strip_suffix(std::string& text, std::string_view suffix) {
 std::optional<TaskName> resolve(const Family& family, std::string_view name) {
   TaskName out{.family = &family};
   std::string base(name);
-  if (strip_suffix(base, "-goal-hidden")) out.variant = "fixed";
-  else if (strip_suffix(base, "-goal-observable")) out.variant = "random";
+  if (strip_suffix(base, "-goal-hidden"))
+    out.variant = "fixed";
+  else if (strip_suffix(base, "-goal-observable"))
+    out.variant = "random";
   const bool versioned = strip_suffix(base, "-v2");
   out.task = base + "-v2";
   const auto names = family.task_names();
@@ -51,8 +54,9 @@ Family metaworld_family() {
   return {
       .name = mw::kFamily,
       .obs_dim = 39,
-      .obs_layout = "hand 0:3, finger opening 3, object position 4:7 and quaternion 7:11, "
-                    "zeros 11:18, previous frame 18:36, goal 36:39 (zero when hidden)",
+      .obs_layout =
+          "hand 0:3, finger opening 3, object position 4:7 and quaternion 7:11, "
+          "zeros 11:18, previous frame 18:36, goal 36:39 (zero when hidden)",
       .action_dim = 4,
       .action_meaning = "mocap += clip(a0:3) / 100 within the hand box; fingers ctrl = [a3, -a3]",
       .horizon = 500,

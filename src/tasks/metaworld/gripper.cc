@@ -42,7 +42,8 @@ Gripper::Gripper(const sim::Physics& physics)
   if (weld_ < 0) fail("the scene has no weld between bodies 'mocap' and 'hand'");
   // Meta-World v2 scenes name the finger bodies rightclaw/leftclaw; older ones only have sites.
   finger_is_site_ = !physics.has(mjOBJ_BODY, "rightclaw");
-  right_finger_ = finger_is_site_ ? physics.site_id("rightEndEffector") : physics.body_id("rightclaw");
+  right_finger_ =
+      finger_is_site_ ? physics.site_id("rightEndEffector") : physics.body_id("rightclaw");
   left_finger_ = finger_is_site_ ? physics.site_id("leftEndEffector") : physics.body_id("leftclaw");
 }
 

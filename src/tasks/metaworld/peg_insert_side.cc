@@ -69,7 +69,8 @@ class PegInsertSide final : public Task {
     const bool aligned = std::abs(head[1] - goal[1]) < 0.01 && std::abs(head[2] - goal[2]) < 0.01;
     const bool inside = head[0] < goal[0] + kOpeningFace;
     if (aligned || inside) return mw::move(head, {goal[0] - 0.01, goal[1], goal[2]}, 1.0f);
-    return mw::move(head, {std::max(head[0], goal[0] + kOpeningFace + 0.04), goal[1], goal[2]}, 1.0f);
+    return mw::move(head, {std::max(head[0], goal[0] + kOpeningFace + 0.04), goal[1], goal[2]},
+                    1.0f);
   }
 
  private:

@@ -5,19 +5,18 @@
 namespace lagea::tasks {
 
 std::unique_ptr<Task> make_window_close() {
-  return std::make_unique<mw::WindowTask>(
-      TaskInfo{.name = "window-close-v2",
-               .family = mw::kFamily,
-               .instruction = "Push and close a window.",
-               .scene = "metaworld/window_horizontal.xml",
-               .upstream_scene = "sawyer_window_horizontal.xml",
-               .hand_init_pos = {0, 0.4, 0.2}},
-      mw::WindowSpec{.low = {0.0, 0.75, 0.2},
-                     .high = {0.0, 0.9, 0.2},
-                     .goal_offset = {0.0, 0.0, 0.0},
-                     .start = 0.2,
-                     .site = "handleCloseStart",
-                     .direction = -1.0});
+  return std::make_unique<mw::WindowTask>(TaskInfo{.name = "window-close-v2",
+                                                   .family = mw::kFamily,
+                                                   .instruction = "Push and close a window.",
+                                                   .scene = "metaworld/window_horizontal.xml",
+                                                   .upstream_scene = "sawyer_window_horizontal.xml",
+                                                   .hand_init_pos = {0, 0.4, 0.2}},
+                                          mw::WindowSpec{.low = {0.0, 0.75, 0.2},
+                                                         .high = {0.0, 0.9, 0.2},
+                                                         .goal_offset = {0.0, 0.0, 0.0},
+                                                         .start = 0.2,
+                                                         .site = "handleCloseStart",
+                                                         .direction = -1.0});
 }
 
 }  // namespace lagea::tasks

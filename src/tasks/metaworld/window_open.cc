@@ -5,19 +5,18 @@
 namespace lagea::tasks {
 
 std::unique_ptr<Task> make_window_open() {
-  return std::make_unique<mw::WindowTask>(
-      TaskInfo{.name = "window-open-v2",
-               .family = mw::kFamily,
-               .instruction = "Push and open a window.",
-               .scene = "metaworld/window_horizontal.xml",
-               .upstream_scene = "sawyer_window_horizontal.xml",
-               .hand_init_pos = {0, 0.4, 0.2}},
-      mw::WindowSpec{.low = {-0.1, 0.7, 0.16},
-                     .high = {0.1, 0.9, 0.16},
-                     .goal_offset = {0.2, 0.0, 0.0},
-                     .start = 0.0,
-                     .site = "handleOpenStart",
-                     .direction = 1.0});
+  return std::make_unique<mw::WindowTask>(TaskInfo{.name = "window-open-v2",
+                                                   .family = mw::kFamily,
+                                                   .instruction = "Push and open a window.",
+                                                   .scene = "metaworld/window_horizontal.xml",
+                                                   .upstream_scene = "sawyer_window_horizontal.xml",
+                                                   .hand_init_pos = {0, 0.4, 0.2}},
+                                          mw::WindowSpec{.low = {-0.1, 0.7, 0.16},
+                                                         .high = {0.1, 0.9, 0.16},
+                                                         .goal_offset = {0.2, 0.0, 0.0},
+                                                         .start = 0.0,
+                                                         .site = "handleOpenStart",
+                                                         .direction = 1.0});
 }
 
 }  // namespace lagea::tasks

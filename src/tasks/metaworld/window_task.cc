@@ -8,9 +8,9 @@ namespace {
 constexpr double kThreshold = 0.05;
 constexpr double kSiteToBar = 0.025;  // both handle sites sit about 2.5 cm from the bar's axis
 constexpr double kBarRadius = 0.008;
-constexpr double kStandOff = 0.045;   // wait this far from the bar's axis before sliding in
-constexpr double kFront = 0.07;       // come in from this far in front of the bar
-constexpr double kShort = 0.02;       // aim the handle point this far short of the goal
+constexpr double kStandOff = 0.045;  // wait this far from the bar's axis before sliding in
+constexpr double kFront = 0.07;      // come in from this far in front of the bar
+constexpr double kShort = 0.02;      // aim the handle point this far short of the goal
 constexpr double kTolerance = 0.012;
 
 }  // namespace

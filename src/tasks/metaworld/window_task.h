@@ -9,11 +9,11 @@
 namespace lagea::tasks::mw {
 
 struct WindowSpec {
-  Vec3 low, high;     // window position range (upstream)
-  Vec3 goal_offset;   // goal relative to the window
-  double start;       // slide position at reset
-  const char* site;   // the observed handle point
-  double direction;   // +1: push the handle towards +x (open), -1: towards -x (close)
+  Vec3 low, high;    // window position range (upstream)
+  Vec3 goal_offset;  // goal relative to the window
+  double start;      // slide position at reset
+  const char* site;  // the observed handle point
+  double direction;  // +1: push the handle towards +x (open), -1: towards -x (close)
 };
 
 class WindowTask : public Task {

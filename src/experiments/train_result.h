@@ -1,0 +1,24 @@
+// What a training run reports when train() returns (and summary.json records).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+
+#include "experiments/evaluate.h"
+
+namespace lagea::experiments {
+
+struct TrainResult {
+  std::filesystem::path run_dir;
+  int64_t steps = 0;
+  int64_t resumed_from = 0;  // step this session started at (0 for a new run)
+  int64_t episodes = 0;
+  bool interrupted = false;  // stopped by SIGINT/SIGTERM (checkpoint written)
+  double wall_s = 0;         // over all sessions of the run
+  EvalResult last_eval;
+  double best_success = 0;         // best eval success_final
+  int64_t first_solved_step = -1;  // first eval with success_final = 1, -1 if none
+  int64_t diverged_episodes = 0;   // episodes the simulation's divergence ended
+};
+
+}  // namespace lagea::experiments
