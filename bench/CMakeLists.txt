@@ -15,3 +15,6 @@ target_link_libraries(feedback_async_bench PRIVATE lagea_feedback lagea_net_test
 
 add_executable(encoders_bench encoders_bench.cc)
 target_link_libraries(encoders_bench PRIVATE lagea_encoders benchmark::benchmark)
+
+add_executable(feedback_loop_bench feedback_loop_bench.cc)
+target_link_libraries(feedback_loop_bench PRIVATE lagea_experiments lagea_net_testing CLI11::CLI11)

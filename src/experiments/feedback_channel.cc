@@ -11,6 +11,9 @@ namespace lagea::experiments {
 
 void DeliveryConfig::validate() const {
   if (lag < 0) fail("config key 'delivery.lag': {} must be >= 0", lag);
+  if (!(warn_failure_rate >= 0 && warn_failure_rate <= 1)) {
+    fail("config key 'delivery.warn_failure_rate': {} must be in [0, 1]", warn_failure_rate);
+  }
   if (!(drain_timeout_s >= 0)) {
     fail("config key 'delivery.drain_timeout_s': {} must be >= 0", drain_timeout_s);
   }
@@ -38,15 +41,17 @@ FeedbackChannel::FeedbackChannel(const FeedbackChannelOptions& o, const TrainEnv
 }
 
 const std::vector<std::string>& FeedbackChannel::columns() {
-  static const std::vector<std::string> names = {"fb_submitted", "fb_delivered", "fb_failed",
-                                                 "fb_dropped", "fb_episodes_written"};
+  static const std::vector<std::string> names = {
+      "fb_submitted", "fb_dropped", "fb_delivered",       "fb_failed",
+      "fb_repaired",  "fb_late",    "fb_episodes_written"};
   return names;
 }
 
 void FeedbackChannel::counts(std::span<double> out) const {
-  const feedback::FeedbackStats& s = counts_;
-  std::array<double, 5> values = {double(s.submitted), double(s.delivered), double(s.failed),
-                                  double(s.dropped), double(episodes_written_)};
+  const Counts& c = counts_;
+  std::array<double, 7> values = {double(c.submitted), double(c.dropped),  double(c.delivered),
+                                  double(c.failed),    double(c.repaired), double(c.late),
+                                  double(c.written)};
   std::copy(values.begin(), values.end(), out.begin());
 }
 
@@ -83,6 +88,20 @@ void FeedbackChannel::end_episode(const EpisodeRows& rows, shaping::Episode epis
     if (key_frames_by_vlm_) method_.on_episode_end(pending.episode);  // saliency fallback
   }
   apply_through(rows.episode - delivery_.lag, buffer);
+  warn_if_failing();
+}
+
+void FeedbackChannel::warn_if_failing() {
+  const Counts& c = counts_;
+  int64_t due = c.delivered + c.late;
+  if (warned_ || due < 10) return;
+  double rate = double(c.failed + c.late) / double(due);
+  if (rate < delivery_.warn_failure_rate) return;
+  warned_ = true;
+  fmt::print(stderr,
+             "lagea: warning: {} of {} reflections due gave no feedback ({} failed, {} late, {} "
+             "repaired); see feedback.jsonl\n",
+             c.failed + c.late, due, c.failed, c.late, c.repaired);
 }
 
 void FeedbackChannel::drain() {
@@ -100,43 +119,49 @@ void FeedbackChannel::collect() {
     Pending& p = it->second;
     p.arrived = true;
     p.ok = d.result.ok();
+    p.repaired = d.result.provenance.repaired;
     if (p.ok) p.text = d.result.embedding_text(instruction_);
     if (d.result.reflection) p.vlm_key_frames = d.result.reflection->key_frame_indices;
   }
 }
 
-// Writes the feedback of every pending episode up to `last` into its rows, in episode order,
-// waiting for reflections still on their way (at most drain_timeout_s each).
+// Writes the feedback of every pending episode up to `last` into its rows, in episode order; in
+// wait mode it waits for reflections still on their way (at most drain_timeout_s each).
 void FeedbackChannel::apply_through(int64_t last, learn::ReplayBuffer& buffer) {
   while (!pending_.empty() && pending_.begin()->first <= last) {
     auto& [episode, p] = *pending_.begin();
     collect();
-    if (!p.arrived && async_->wait_for(static_cast<uint64_t>(episode), delivery_.drain_timeout_s)) {
+    if (!p.arrived && delivery_.wait &&
+        async_->wait_for(static_cast<uint64_t>(episode), delivery_.drain_timeout_s)) {
       collect();
     }
-    apply(episode, p, buffer);  // never arrived: the rows keep zeros ("no feedback")
+    apply(episode, p, buffer);
     pending_.erase(pending_.begin());
   }
 }
 
 void FeedbackChannel::apply(int64_t episode, Pending& p, learn::ReplayBuffer& buffer) {
   if (key_frames_by_vlm_) {
-    p.episode.vlm_key_frames = p.vlm_key_frames;
+    p.episode.vlm_key_frames = p.vlm_key_frames;  // none when late: the saliency fallback
     p.weights = method_.on_episode_end(p.episode).weights;
   }
+  if (!p.arrived) {  // late: the rows keep zeros ("no feedback"); its log line comes later
+    ++counts_.late;
+    return;
+  }
   ++counts_.delivered;
+  counts_.repaired += p.repaired ? 1 : 0;
   if (!p.ok) {  // no feedback: the rows keep zeros and are skipped
     ++counts_.failed;
     return;
   }
   encoders::Embeddings e = texts_.text(std::span(&p.text, 1));
   buffer.write_feedback(episode, p.first_row, p.weights, e.row(0));
-  ++episodes_written_;
+  ++counts_.written;
 }
 
 void FeedbackChannel::save(learn::ArchiveWriter& out) const {
   out.put_vector("feedback.episode_infos", episode_infos_);
-  out.put_value("feedback.episodes_written", episodes_written_);
   out.put_value("feedback.counts", counts_);
   save_pending(out);
   namespace fs = std::filesystem;
@@ -147,8 +172,7 @@ void FeedbackChannel::save(learn::ArchiveWriter& out) const {
 void FeedbackChannel::restore(const learn::ArchiveReader& in) {
   namespace fs = std::filesystem;
   episode_infos_ = in.get_vector<env::StepInfo>("feedback.episode_infos");
-  episodes_written_ = in.get_value<int64_t>("feedback.episodes_written");
-  counts_ = in.get_value<feedback::FeedbackStats>("feedback.counts");
+  counts_ = in.get_value<Counts>("feedback.counts");
   restore_pending(in);
   // reflections logged after the checkpoint belong to a future this run no longer has
   auto log_bytes = in.get_value<int64_t>("feedback.log_bytes");
@@ -168,7 +192,7 @@ void FeedbackChannel::save_pending(learn::ArchiveWriter& out) const {
     std::string key = fmt::format("feedback.pending.{}.", episode);
     out.put_value(key + "first_row", p.first_row);
     out.put_vector(key + "weights", p.weights);
-    out.put_vector(key + "arrival", std::vector<uint8_t>{p.arrived, p.ok});
+    out.put_vector(key + "arrival", std::vector<uint8_t>{p.arrived, p.ok, p.repaired});
     out.put(key + "text", p.text);
     out.put_vector(key + "vlm_key_frames", p.vlm_key_frames);
     if (!key_frames_by_vlm_) continue;
@@ -190,6 +214,7 @@ void FeedbackChannel::restore_pending(const learn::ArchiveReader& in) {
     auto arrival = in.get_vector<uint8_t>(key + "arrival");
     p.arrived = true;  // one that had not arrived never will: this session did not submit it
     p.ok = arrival.at(0) && arrival.at(1);
+    p.repaired = arrival.at(0) && arrival.at(2);
     p.text = in.get(key + "text");
     p.vlm_key_frames = in.get_vector<int>(key + "vlm_key_frames");
     if (key_frames_by_vlm_) {

@@ -26,17 +26,25 @@ namespace lagea::experiments {
 
 struct DeliveryConfig {
   int lag = 1;
+  bool wait = true;
   double drain_timeout_s = 120.0;
   int vlm_frame_size = 256;
+  double warn_failure_rate = 0.5;
 
   template <class V>
   void visit(V& v) {
     v("lag", lag,
       "an episode's reflection enters its rows when the episode this many later ends (waiting "
       "for a late VLM): a fixed point keeps runs reproducible; 1 leaves the VLM an episode");
+    v("wait", wait,
+      "true: a reflection not ready when its rows are due is waited for (drain_timeout_s): "
+      "reproducible under any latency; false: it is dropped for those rows (counted fb_late) "
+      "and the loop goes on: bounded cost, numbers depend on the server's speed");
     v("drain_timeout_s", drain_timeout_s,
       "longest wait for a reflection, before a checkpoint or when its rows are due");
     v("vlm_frame_size", vlm_frame_size, "side of frames sent to a VLM backend (reference: 256)");
+    v("warn_failure_rate", warn_failure_rate,
+      "warn once on stderr when this share of the episodes due (after 10) got no feedback");
   }
   // Throws lagea::Error naming the key of a value out of range.
   void validate() const;
@@ -66,10 +74,22 @@ class FeedbackChannel {
                   shaping::Method& method, encoders::EmbeddingCache& texts,
                   std::string instruction);
 
-  // The metrics.csv columns counts() fills.
+  // Where the episodes stand, counted where the loop stands (not where the worker is), so the
+  // counts are reproducible in wait mode.
+  struct Counts {
+    int64_t submitted = 0;  // sent to the worker
+    int64_t dropped = 0;    // refused by a full queue
+    int64_t delivered = 0;  // reflections that arrived by the time their rows were due
+    int64_t failed = 0;     // of those, without feedback
+    int64_t repaired = 0;   // of those, with a contradicted outcome replaced (on_contradiction)
+    int64_t late = 0;       // not arrived when due: the rows stay without feedback
+    int64_t written = 0;    // episodes whose rows got a feedback embedding
+  };
+
+  // The metrics.csv columns counts() fills, in Counts order.
   static const std::vector<std::string>& columns();
-  // Episodes submitted, delivered, failed, dropped and written into rows, as the loop stands.
   void counts(std::span<double> out) const;
+  const Counts& totals() const { return counts_; }
 
   void reset();  // an episode starts
   // After every env step: its privileged state (and for a VLM, at sampled steps, a frame).
@@ -92,6 +112,7 @@ class FeedbackChannel {
     shaping::Episode episode;    // vlm mode: key frames wait for the VLM's indices
     bool arrived = false;
     bool ok = false;                  // a usable reflection (or free text) to embed
+    bool repaired = false;            // its outcome was replaced by the observed one
     std::string text;                 // what gets embedded
     std::vector<int> vlm_key_frames;  // the steps the reflection cited
   };
@@ -99,6 +120,7 @@ class FeedbackChannel {
   void collect();
   void apply_through(int64_t last, learn::ReplayBuffer& buffer);
   void apply(int64_t episode, Pending& p, learn::ReplayBuffer& buffer);
+  void warn_if_failing();
   void save_pending(learn::ArchiveWriter& out) const;
   void restore_pending(const learn::ArchiveReader& in);
 
@@ -115,10 +137,8 @@ class FeedbackChannel {
   std::vector<env::StepInfo> episode_infos_;  // (T) privileged states, to rebuild on resume
   std::map<int64_t, Pending> pending_;        // episode id -> rows waiting for feedback
   std::unique_ptr<feedback::FeedbackLog> log_;
-  int64_t episodes_written_ = 0;  // episodes whose rows got a feedback embedding
-  // Episodes submitted or dropped, and reflections delivered into rows (failed: without
-  // feedback), counted where the loop stands, not where the worker is: reproducible.
-  feedback::FeedbackStats counts_;
+  Counts counts_;
+  bool warned_ = false;                             // the failure-rate warning was given
   std::unique_ptr<feedback::AsyncFeedback> async_;  // last member: its workers stop first
 };
 

@@ -47,15 +47,20 @@ void Progress::episode(bool success) {
   if (recent_.size() > kRecentEpisodes) recent_.pop_front();
 }
 
+void Progress::feedback(int64_t delivered, int64_t repaired, int64_t failed, int64_t late) {
+  feedback_ = fmt::format(" | fb {} ok, {} repaired, {} failed, {} late", delivered - failed,
+                          repaired, failed, late);
+}
+
 void Progress::draw() {
   double sps = steps_per_s();
   double rate = recent_.empty() ? 0.0
                                 : std::accumulate(recent_.begin(), recent_.end(), 0.0) /
                                       static_cast<double>(recent_.size());
   std::string eval = last_eval_ < 0 ? "-" : fmt::format("{:.2f}", last_eval_);
-  fmt::print(out_,
-             "\rstep {}/{} | {:.0f} steps/s | ETA {} | eval success {} | episode success {:.2f} ",
-             step_, total_, sps, sps > 0 ? duration((total_ - step_) / sps) : "-", eval, rate);
+  fmt::print(
+      out_, "\rstep {}/{} | {:.0f} steps/s | ETA {} | eval success {} | episode success {:.2f}{} ",
+      step_, total_, sps, sps > 0 ? duration((total_ - step_) / sps) : "-", eval, rate, feedback_);
   std::fflush(out_);
 }
 
@@ -65,9 +70,9 @@ void Progress::eval(int64_t step, const EvalResult& r) {
   double sps = steps_per_s();
   fmt::print(
       out_,
-      "step {}/{}  eval success {:.2f} (any step {:.2f}) return {:.1f}  {:.0f} steps/s  ETA {}\n",
+      "step {}/{}  eval success {:.2f} (any step {:.2f}) return {:.1f}  {:.0f} steps/s  ETA {}{}\n",
       step, total_, r.success_final, r.success_any, r.mean_return, sps,
-      sps > 0 ? duration((total_ - step) / sps) : "-");
+      sps > 0 ? duration((total_ - step) / sps) : "-", feedback_);
   std::fflush(out_);
 }
 

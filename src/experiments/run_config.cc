@@ -18,6 +18,7 @@ const std::map<std::string, std::string> kRenamedKeys = {
     {"hook.drain_timeout_s", "delivery.drain_timeout_s"},
     {"hook.feedback_lag", "delivery.lag"},
     {"hook.overlap_heads", "train.overlap_heads"},
+    {"feedback.deadline_s", "feedback.budget_s"},
 };
 
 void refuse_renamed_key(const std::string& assignment) {

@@ -203,6 +203,8 @@ class Trainer {
     EpisodeRows rows{state_.episode, state_.episode_first_row, state_.episode_step};
     if (feedback_) {
       feedback_->end_episode(rows, frames_->episode(), buffer_);  // key frames + reflection
+      const FeedbackChannel::Counts& c = feedback_->totals();
+      progress_.feedback(c.delivered, c.repaired, c.failed, c.late);
     } else if (frames_) {
       method_.method().on_episode_end(frames_->episode());  // success EMA, stores, relay
     }

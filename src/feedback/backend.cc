@@ -16,7 +16,7 @@ std::unique_ptr<Backend> make_backend(const FeedbackConfig& config, uint64_t see
   if (config.max_attempts < 1) {
     fail("feedback max_attempts = {} (expected >= 1)", config.max_attempts);
   }
-  if (!(config.deadline_s > 0)) fail("feedback deadline_s = {} (expected > 0)", config.deadline_s);
+  if (!(config.budget_s > 0)) fail("feedback budget_s = {} (expected > 0)", config.budget_s);
   if (config.critic.noise < 0 || config.critic.noise > 1) {
     fail("feedback critic.noise = {} (expected a probability in [0, 1])", config.critic.noise);
   }

@@ -15,7 +15,8 @@ struct FeedbackConfig {
   int num_frames = 64;
   int history = 10;
   int max_attempts = 10;
-  double deadline_s = 600;
+  double budget_s = 30;
+  std::string on_contradiction = "repair";
   double temperature = 0.5;
   int max_tokens = 2048;
   bool json_schema = true;
@@ -36,7 +37,13 @@ struct FeedbackConfig {
     v("num_frames", num_frames, "frames sent, uniform over the episode (reference: 64)");
     v("history", history, "K reflections per task summarised in the prompt (paper: 10)");
     v("max_attempts", max_attempts, "VLM calls per episode on schema violations (reference: 10)");
-    v("deadline_s", deadline_s, "no new VLM attempt for an episode after this many seconds");
+    v("budget_s", budget_s,
+      "time budget of one reflection over all its attempts: none starts after this many seconds "
+      "(worst case: this plus one request's timeout), then the episode has no feedback");
+    v.choice("on_contradiction", on_contradiction, {"repair", "retry"},
+             "an answer whose outcome contradicts the observed one: repair = take the observed "
+             "outcome, keep the rest (counted; one call instead of up to max_attempts, so the "
+             "most valid feedback per second), retry = reject it and ask again");
     v("temperature", temperature, "sampling temperature (reference: 0.5)");
     v("max_tokens", max_tokens, "generation limit (reference: 2048)");
     v("json_schema", json_schema, "send response_format json_schema (constrained decoding)");

@@ -1,7 +1,8 @@
 // The "openai:<URL>" backend: an OpenAI-compatible /chat/completions server (llama.cpp server,
 // vLLM, Ollama) sees the prompt and the frames as base64 PNG data URLs and answers under
 // response_format json_schema. Each reply is validated; a violation is retried up to
-// max_attempts, then the episode has no feedback.
+// max_attempts within budget_s, then the episode has no feedback. An outcome that contradicts
+// the observed one is repaired (on_contradiction = repair) instead of retried.
 #include <fmt/format.h>
 
 #include <chrono>
@@ -52,7 +53,10 @@ std::optional<std::string> reply_text(const json& body) {
 class OpenAiBackend final : public Backend {
  public:
   OpenAiBackend(const std::string& base_url, const FeedbackConfig& config)
-      : config_(config), client_(base_url, config.http), source_("openai:" + base_url) {}
+      : config_(config),
+        client_(base_url, config.http),
+        source_("openai:" + base_url),
+        repair_outcome_(config.on_contradiction == "repair") {}
 
   FeedbackResult reflect(const EpisodeRecord& record, const std::string& history_digest,
                          uint64_t) const override {
@@ -64,9 +68,9 @@ class OpenAiBackend final : public Backend {
     Prompt prompt = build_prompt(record, history_digest, freeform);
     json request = base_request(prompt, limits, freeform);
     for (int attempt = 1; attempt <= config_.max_attempts; ++attempt) {
-      if (seconds_since(start) > config_.deadline_s) {
-        out.failure = fmt::format("gave up after {:.1f} s (deadline_s {}) and {} attempt(s)",
-                                  seconds_since(start), config_.deadline_s, attempt - 1);
+      if (seconds_since(start) > config_.budget_s) {
+        out.failure = fmt::format("gave up after {:.1f} s (budget_s {}) and {} attempt(s)",
+                                  seconds_since(start), config_.budget_s, attempt - 1);
         break;
       }
       out.provenance.attempts = attempt;
@@ -87,9 +91,10 @@ class OpenAiBackend final : public Backend {
         }
         violations.push_back({ViolationKind::empty_text, "", "free-form reply is empty"});
       } else {
-        ParseResult parsed = parse_reflection(*text, limits);
+        ParseResult parsed = parse_reflection(*text, limits, repair_outcome_);
         if (parsed.reflection) {
           out.reflection = std::move(parsed.reflection);
+          out.provenance.repaired = parsed.repaired;
           break;
         }
         violations = std::move(parsed.violations);
@@ -130,6 +135,7 @@ class OpenAiBackend final : public Backend {
   FeedbackConfig config_;
   net::HttpJsonClient client_;
   std::string source_;
+  bool repair_outcome_;  // on_contradiction = repair
 };
 
 }  // namespace

@@ -360,7 +360,8 @@ std::vector<Violation> validate(const nlohmann::json& json, const SchemaLimits& 
   return checker.take();
 }
 
-ParseResult parse_reflection(std::string_view text, const SchemaLimits& limits) {
+ParseResult parse_reflection(std::string_view text, const SchemaLimits& limits,
+                             bool repair_outcome) {
   ParseResult result;
   nlohmann::json j;
   try {
@@ -369,6 +370,14 @@ ParseResult parse_reflection(std::string_view text, const SchemaLimits& limits) 
     result.violations.push_back(
         {ViolationKind::not_json, "", fmt::format("reply is not JSON ({})", e.what())});
     return result;
+  }
+  if (repair_outcome && !limits.observed_outcome.empty() && j.is_object() &&
+      j.contains("outcome") && j["outcome"].is_string()) {
+    const std::string said = j["outcome"].get<std::string>();
+    if ((said == "success" || said == "failure") && said != limits.observed_outcome) {
+      j["outcome"] = limits.observed_outcome;
+      result.repaired = true;
+    }
   }
   result.violations = validate(j, limits);
   if (result.violations.empty()) result.reflection = reflection_from_json(j);
@@ -405,7 +414,8 @@ nlohmann::ordered_json to_json(const Reflection& r) {
 nlohmann::ordered_json to_json(const Provenance& p) {
   return {{"source", p.source},       {"model", p.model},
           {"mode", p.mode},           {"attempts", p.attempts},
-          {"latency_s", p.latency_s}, {"validation_errors", p.validation_errors}};
+          {"latency_s", p.latency_s}, {"validation_errors", p.validation_errors},
+          {"repaired", p.repaired}};
 }
 
 Reflection reflection_from_json(const nlohmann::json& j) {

@@ -19,6 +19,7 @@ struct Provenance {
   int attempts = 0;    // VLM calls made (schema retries included)
   double latency_s = 0;
   std::vector<std::string> validation_errors;  // violations of the rejected attempts, in order
+  bool repaired = false;  // the accepted answer's outcome contradicted the observed one: replaced
 };
 
 struct PrimaryError {
@@ -80,9 +81,13 @@ std::vector<Violation> validate(const nlohmann::json& json, const SchemaLimits& 
 struct ParseResult {
   std::optional<Reflection> reflection;  // set iff violations is empty
   std::vector<Violation> violations;
+  bool repaired = false;  // the outcome was replaced by the observed one
 };
-// Parses model output (a JSON object, optionally inside a ``` fence) and validates it.
-ParseResult parse_reflection(std::string_view text, const SchemaLimits& limits);
+// Parses model output (a JSON object, optionally inside a ``` fence) and validates it. With
+// `repair_outcome`, an outcome of success|failure that contradicts limits.observed_outcome is
+// replaced by it before validation (the rest must then hold for the observed outcome).
+ParseResult parse_reflection(std::string_view text, const SchemaLimits& limits,
+                             bool repair_outcome = false);
 
 // The JSON Schema for constrained decoding (task and frame range pinned when limits give them).
 // Ordered: grammar-constrained decoders generate properties in the order the schema lists them,

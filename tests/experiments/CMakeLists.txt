@@ -6,5 +6,5 @@ gtest_discover_tests(experiments_tests DISCOVERY_TIMEOUT 60)
 # the pipeline's stages and every method end to end on a real task; slower, so a binary of its
 # own. toy_method.cc is a method added through the table alone (docs/shaping.md's checklist).
 add_executable(pipeline_tests pipeline_test.cc toy_method.cc toy_method_test.cc)
-target_link_libraries(pipeline_tests PRIVATE lagea_experiments GTest::gtest_main)
+target_link_libraries(pipeline_tests PRIVATE lagea_experiments lagea_net_testing GTest::gtest_main)
 gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60)

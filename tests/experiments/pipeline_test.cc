@@ -2,6 +2,7 @@
 // action, the feedback written into an episode's rows, what each key-frame mode does to the
 // weights, the method's reward and statistics, and every method and ablation switch through the
 // whole training loop.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,6 +20,7 @@
 #include "experiments/method_runner.h"
 #include "experiments/trainer.h"
 #include "learn/sac.h"
+#include "net/test_server.h"
 #include "run_columns.h"
 #include "shaping/key_frames.h"
 #include "shaping/methods.h"
@@ -257,6 +259,64 @@ TEST(FeedbackChannel, FeedbackEntersTheRowsOneEpisodeLater) {
   EXPECT_FALSE(has_feedback(second));
 }
 
+// A loopback VLM that answers every reflection of a failed reach episode after `delay_s`.
+std::unique_ptr<net::TestServer> slow_vlm(double delay_s) {
+  nlohmann::json reply = {
+      {"task", "reach-v2"},
+      {"outcome", "failure"},
+      {"primary_error", {{"code", "drift_from_goal"}, {"explanation", "It drifted."}}},
+      {"secondary_factors", nlohmann::json::array()},
+      {"key_frame_indices", {10}},
+      {"suggested_fix", "Go to the goal."},
+      {"confidence", 0.5},
+      {"summary", "The hand drifted away from the goal."}};
+  nlohmann::json body = {
+      {"choices", {{{"message", {{"role", "assistant"}, {"content", reply.dump()}}}}}}};
+  return net::TestServer::sequence({{.body = body.dump(), .delay_s = delay_s}});
+}
+
+// delivery.wait = false: a reflection not there when its rows are due is dropped for them and
+// counted late, and the loop does not wait; wait = true waits for it.
+TEST(FeedbackChannel, DeadlineModeDropsLateReflectionsWaitModeWaits) {
+  auto server = slow_vlm(1.0);
+  for (bool wait : {false, true}) {
+    fs::path dir = test_dir(wait ? "wait" : "deadline");
+    Driver d(tiny_config("lagea",
+                         {"feedback.vlm=openai:" + server->url() + "/v1", "feedback.num_frames=4",
+                          "delivery.vlm_frame_size=16", fmt::format("delivery.wait={}", wait)}),
+             dir);
+    EpisodeRows rows = d.episode(0);
+    const FeedbackChannel::Counts& c = d.channel().totals();
+    EXPECT_EQ(c.late, wait ? 0 : 1) << wait;
+    EXPECT_EQ(c.delivered, wait ? 1 : 0) << wait;
+    EXPECT_EQ(c.written, wait ? 1 : 0) << wait;
+    auto f = d.buffer().feedback(rows.first_row + 17);
+    EXPECT_EQ(std::any_of(f.begin(), f.end(), [](float x) { return x != 0; }), wait) << wait;
+    EXPECT_EQ(read_jsonl(dir / "feedback.jsonl").size(), 1u) << wait;  // logged either way
+  }
+}
+
+// A server whose every answer is unusable: each episode is counted failed, and once the failure
+// share passes delivery.warn_failure_rate (after 10 due) one warning line says so.
+TEST(FeedbackChannel, FailingServerIsCountedAndWarnedAboutOnce) {
+  nlohmann::json body = {
+      {"choices", {{{"message", {{"role", "assistant"}, {"content", "not a reflection"}}}}}}};
+  auto server = net::TestServer::sequence({{.body = body.dump()}});
+  Driver d(
+      tiny_config("lagea", {"feedback.vlm=openai:" + server->url() + "/v1", "feedback.num_frames=4",
+                            "delivery.vlm_frame_size=16", "feedback.max_attempts=1"}),
+      test_dir());
+  ::testing::internal::CaptureStderr();
+  for (int e = 0; e < 12; ++e) d.episode(e);
+  std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(d.channel().totals().failed, 12);
+  EXPECT_EQ(d.channel().totals().written, 0);
+  EXPECT_NE(err.find("lagea: warning: 10 of 10 reflections due gave no feedback"),
+            std::string::npos)
+      << err;
+  EXPECT_EQ(std::ranges::count(err, '\n'), 1) << err;
+}
+
 TEST(FeedbackChannel, UniformKeyFramesGiveUnitWeights) {
   Driver d(tiny_config("lagea", {"shaping.key_frames.mode=uniform"}), test_dir());
   EpisodeRows rows = d.episode(0);
@@ -304,7 +364,8 @@ TEST(MethodRunner, RewardIsFiniteAndStatsAreNamed) {
   }
   std::vector<double> counts(FeedbackChannel::columns().size());
   d.channel().counts(counts);
-  EXPECT_EQ(counts, (std::vector<double>{1, 1, 0, 0, 1}));  // submitted, delivered, written
+  // submitted, dropped, delivered, failed, repaired, late, written
+  EXPECT_EQ(counts, (std::vector<double>{1, 0, 1, 0, 0, 0, 1}));
 }
 
 TEST(MethodRunner, RestoredMethodRewardsAsTheSavedOne) {

@@ -118,11 +118,13 @@ TEST(OpenAiBackend, EachViolationUntilAttemptsRunOutIsNoFeedback) {
       {"outcome contradicted", [](json& j) { j["outcome"] = "success"; }},
       {"extra field", [](json& j) { j["note"] = 1; }},
   };
+  FeedbackConfig retry = fast_config();
+  retry.on_contradiction = "retry";  // a contradicted outcome is a violation like the others
   for (const auto& [name, mutate] : kinds) {
     json bad = valid_reply();
     mutate(bad);
     auto server = TestServer::sequence({{.body = chat(bad.dump())}});
-    FeedbackResult r = reflect(*server);
+    FeedbackResult r = reflect(*server, retry);
     EXPECT_FALSE(r.ok()) << name;
     EXPECT_FALSE(r.reflection) << name;  // never a default filled in
     EXPECT_EQ(r.provenance.attempts, 10) << name;
@@ -130,6 +132,23 @@ TEST(OpenAiBackend, EachViolationUntilAttemptsRunOutIsNoFeedback) {
     EXPECT_GE(r.provenance.validation_errors.size(), 10u) << name;
     EXPECT_NE(r.failure.find("no valid reflection after 10"), std::string::npos) << r.failure;
   }
+}
+
+// The default: an answer that only gets the outcome wrong keeps the rest, in one call, and says so.
+TEST(OpenAiBackend, ContradictedOutcomeIsRepairedByDefault) {
+  json contradicting = valid_reply();
+  contradicting["outcome"] = "success";  // the episode failed
+  auto server = TestServer::sequence({{.body = chat(contradicting.dump())}});
+  FeedbackResult r = reflect(*server);
+  ASSERT_TRUE(r.ok()) << r.failure;
+  EXPECT_EQ(r.reflection->outcome, "failure");
+  EXPECT_EQ(r.reflection->primary_error.code, "failed_grasp");
+  EXPECT_TRUE(r.provenance.repaired);
+  EXPECT_EQ(r.provenance.attempts, 1);
+  EXPECT_EQ(to_json(r.provenance)["repaired"], true);
+  // a valid answer is not marked
+  auto valid = TestServer::sequence({{.body = chat(valid_reply().dump())}});
+  EXPECT_FALSE(reflect(*valid).provenance.repaired);
 }
 
 TEST(OpenAiBackend, ServerErrorsAndRateLimitsAreRetriedWithBackoff) {
@@ -293,13 +312,15 @@ TEST(Prompt, FollowsThePapersOrder) {
 namespace lagea::feedback {
 namespace {
 
-TEST(OpenAiBackend, DeadlineStopsFurtherAttempts) {
+// budget_s bounds a reflection's time over all its attempts: past it, no feedback.
+TEST(OpenAiBackend, TimeBudgetStopsFurtherAttempts) {
   auto server = TestServer::sequence({{.body = chat("not json"), .delay_s = 0.1}});
   FeedbackConfig c = fast_config();
-  c.deadline_s = 0.3;
+  c.budget_s = 0.3;
   FeedbackResult r = reflect(*server, c);
   EXPECT_FALSE(r.ok());
-  EXPECT_NE(r.failure.find("deadline_s"), std::string::npos) << r.failure;
+  EXPECT_NE(r.failure.find("budget_s"), std::string::npos) << r.failure;
+  EXPECT_LT(r.provenance.latency_s, 0.3 + 0.1 + 0.5);  // the budget plus one reply, and slack
   EXPECT_GE(r.provenance.attempts, 2);
   EXPECT_LE(r.provenance.attempts, 4);
 }
