@@ -39,7 +39,8 @@ net::TestReply answer(const net::TestRequest& request, bool contradict, double d
                      {"suggested_fix", "Move to the goal."},
                      {"confidence", 0.5},
                      {"summary", "The arm moved but did not finish the task."}};
-  json body = {{"choices", {{{"message", {{"role", "assistant"}, {"content", reflection.dump()}}}}}}};
+  json body = {
+      {"choices", {{{"message", {{"role", "assistant"}, {"content", reflection.dump()}}}}}}};
   return {.body = body.dump(), .delay_s = delay_s};
 }
 
@@ -113,7 +114,8 @@ int main(int argc, char** argv) {
       {"contradicting_server", "openai:" + wrong.url() + "/v1", {timeout}},
   };
   if (retry) {
-    arms.push_back({"contradicting_retry", "openai:" + wrong.url() + "/v1",
+    arms.push_back({"contradicting_retry",
+                    "openai:" + wrong.url() + "/v1",
                     {timeout, "feedback.on_contradiction=retry"}});
   }
   fmt::print("lagea on {} (fixed), {} steps, warm-up {}, server delay {:.1f} s\n", task, steps,

@@ -12,7 +12,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libfmt-dev libspdlog-dev libpng-dev libgif-dev
   libcpp-httplib-dev libeigen3-dev libtomlplusplus-dev
   libgtest-dev libgmock-dev libbenchmark-dev zlib1g-dev
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev clang-format-14
 )
 sudo=""
 [ "$(id -u)" -ne 0 ] && sudo="sudo"
