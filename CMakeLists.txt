@@ -51,6 +51,14 @@ if(LAGEA_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  # Every test's temporary files go under this build tree (TMPDIR), so two checkouts running
+  # their suites at once never share a file name in /tmp.
+  set(LAGEA_TEST_TMPDIR ${CMAKE_BINARY_DIR}/test-tmp)
+  file(MAKE_DIRECTORY ${LAGEA_TEST_TMPDIR})
+  function(lagea_gtests target)
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
+                         PROPERTIES ENVIRONMENT "TMPDIR=${LAGEA_TEST_TMPDIR}")
+  endfunction()
 endif()
 
 # Layers, lowest first; each may depend only on layers above it in this list.

@@ -66,6 +66,10 @@ void register_method(MethodSpec spec) {
     fail("method '{}' is already in the table", spec.name);
   }
   if (!spec.make) fail("method '{}' has no factory", spec.name);
+  if (spec.inputs.feedback && !spec.inputs.frames) {
+    fail("method '{}' asks for feedback without frames: key frames need the episode's frames",
+         spec.name);
+  }
   table().push_back(std::move(spec));
 }
 

@@ -11,4 +11,4 @@ target_link_libraries(encoders_tests PRIVATE lagea_encoders lagea_net_testing GT
 # tiny_linear.pt is made by tools/make_encoder_fixture.py
 target_compile_definitions(encoders_tests PRIVATE
   LAGEA_ENCODER_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data/encoders")
-gtest_discover_tests(encoders_tests DISCOVERY_TIMEOUT 60)
+lagea_gtests(encoders_tests)

@@ -1,6 +1,6 @@
 add_executable(env_tests environment_test.cc expert_test.cc video_test.cc)
 target_link_libraries(env_tests PRIVATE lagea_env GTest::gtest_main)
-gtest_discover_tests(env_tests DISCOVERY_TIMEOUT 60)
+lagea_gtests(env_tests)
 target_link_libraries(env_tests PRIVATE gif)
 target_compile_definitions(env_tests PRIVATE
   LAGEA_DEFAULT_UPSTREAM_ASSETS="${CMAKE_SOURCE_DIR}/../shared/assets/metaworld_v2")
@@ -10,4 +10,4 @@ add_executable(family_tests family_test.cc slider_family.cc)
 target_link_libraries(family_tests PRIVATE lagea_feedback GTest::gtest_main)
 target_compile_definitions(family_tests PRIVATE
   LAGEA_TEST_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
-gtest_discover_tests(family_tests DISCOVERY_TIMEOUT 60)
+lagea_gtests(family_tests)

@@ -1,10 +1,10 @@
 add_executable(experiments_tests run_config_test.cc sweep_test.cc trainer_test.cc)
 target_link_libraries(experiments_tests PRIVATE lagea_experiments GTest::gtest_main)
 target_include_directories(experiments_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/learn)
-gtest_discover_tests(experiments_tests DISCOVERY_TIMEOUT 60)
+lagea_gtests(experiments_tests)
 
 # the pipeline's stages and every method end to end on a real task; slower, so a binary of its
 # own. toy_method.cc is a method added through the table alone (docs/shaping.md's checklist).
 add_executable(pipeline_tests pipeline_test.cc toy_method.cc toy_method_test.cc)
 target_link_libraries(pipeline_tests PRIVATE lagea_experiments lagea_net_testing GTest::gtest_main)
-gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60)
+lagea_gtests(pipeline_tests)

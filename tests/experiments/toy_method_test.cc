@@ -18,6 +18,11 @@ namespace {
 TEST(MethodTable, AMethodAddedThroughTheTableTrains) {
   shaping::register_toy_method();
   EXPECT_THROW(shaping::register_toy_method(), Error);  // one name, one method
+  shaping::MethodSpec blind{
+      "blind", "feedback without frames", {.feedback = true}, [](const shaping::MethodArgs&) {
+        return nullptr;
+      }};
+  EXPECT_THROW(shaping::register_method(blind), Error);
   TrainOptions o;
   configure(o.config, "",
             {"train.method=toy", "env.task=reach", "env.variant=fixed", "frames.size=16",

@@ -1,3 +1,3 @@
 add_executable(learn_tests archive_test.cc linear_test.cc replay_buffer_test.cc sac_test.cc)
 target_link_libraries(learn_tests PRIVATE lagea_learn ${TORCH_LIBRARIES} GTest::gtest_main)
-gtest_discover_tests(learn_tests DISCOVERY_TIMEOUT 60)
+lagea_gtests(learn_tests)

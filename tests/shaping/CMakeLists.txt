@@ -2,4 +2,4 @@ add_executable(shaping_tests key_frames_test.cc relay_test.cc losses_test.cc rew
                method_test.cc torch_threads.cc)
 target_link_libraries(shaping_tests PRIVATE lagea_shaping GTest::gtest_main)
 target_precompile_headers(shaping_tests REUSE_FROM lagea_shaping)
-gtest_discover_tests(shaping_tests DISCOVERY_TIMEOUT 60)
+lagea_gtests(shaping_tests)
