@@ -10,6 +10,7 @@ namespace lagea::experiments {
 namespace {
 
 constexpr size_t kRecentEpisodes = 20;
+constexpr std::chrono::seconds kRateWindow{60}, kSampleEvery{1};
 
 std::string duration(double seconds) {
   auto s = static_cast<int64_t>(std::max(seconds, 0.0));
@@ -19,22 +20,31 @@ std::string duration(double seconds) {
 
 }  // namespace
 
-Progress::Progress(std::FILE* out, int64_t total)
+Progress::Progress(std::FILE* out, int64_t total, Clock clock)
     : out_(out),
       tty_(out && ::isatty(fileno(out))),
       total_(total),
-      start_(std::chrono::steady_clock::now()),
-      last_draw_(start_) {}
+      clock_(std::move(clock)),
+      last_draw_(clock_()) {}
 
 double Progress::steps_per_s() const {
-  double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  return first_step_ < 0 || s <= 0 ? 0.0 : (step_ - first_step_) / s;
+  if (samples_.empty()) return 0.0;
+  const Sample& oldest = samples_.front();
+  double s = std::chrono::duration<double>(clock_() - oldest.time).count();
+  return s <= 0 ? 0.0 : (step_ - oldest.step) / s;
+}
+
+double Progress::eta_s() const {
+  double sps = steps_per_s();
+  return sps > 0 ? (total_ - step_) / sps : -1.0;
 }
 
 void Progress::update(int64_t step) {
-  if (first_step_ < 0) first_step_ = step - 1;
+  auto now = clock_();
+  if (samples_.empty()) samples_.push_back({now, step - 1});  // the session's first step
   step_ = step;
-  auto now = std::chrono::steady_clock::now();
+  if (now - samples_.back().time >= kSampleEvery) samples_.push_back({now, step});
+  while (samples_.size() > 2 && now - samples_[1].time >= kRateWindow) samples_.pop_front();
   // redraw at most 4 times a second
   if (tty_ && now - last_draw_ > std::chrono::milliseconds(250)) {
     last_draw_ = now;
@@ -72,7 +82,7 @@ void Progress::eval(int64_t step, const EvalResult& r) {
       out_,
       "step {}/{}  eval success {:.2f} (any step {:.2f}) return {:.1f}  {:.0f} steps/s  ETA {}{}\n",
       step, total_, r.success_final, r.success_any, r.mean_return, sps,
-      sps > 0 ? duration((total_ - step) / sps) : "-", feedback_);
+      sps > 0 ? duration(eta_s()) : "-", feedback_);
   std::fflush(out_);
 }
 

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <deque>
+#include <functional>
 #include <string>
 
 #include "experiments/evaluate.h"
@@ -15,9 +16,16 @@ namespace lagea::experiments {
 
 class Progress {
  public:
-  Progress(std::FILE* out, int64_t total);
+  using Clock = std::function<std::chrono::steady_clock::time_point()>;
+  // `clock` is the time source (tests pass their own).
+  Progress(std::FILE* out, int64_t total, Clock clock = std::chrono::steady_clock::now);
 
   void update(int64_t step);
+  // Steps per second over the last minute of updates (since the first update until a second of
+  // them has passed): a fast warm-up does not make the update phase's ETA.
+  double steps_per_s() const;
+  // Seconds to the last step at that rate; negative when there is no rate yet.
+  double eta_s() const;
   void episode(bool success);
   void eval(int64_t step, const EvalResult& result);
   // Reflection counts so far (methods with feedback), shown so a misbehaving server is seen at
@@ -27,16 +35,21 @@ class Progress {
   void finish();
 
  private:
-  double steps_per_s() const;
+  struct Sample {
+    std::chrono::steady_clock::time_point time;
+    int64_t step;
+  };
   void draw();
 
   std::FILE* out_;
   bool tty_;
-  int64_t total_, step_ = 0, first_step_ = -1;
+  int64_t total_, step_ = 0;
   double last_eval_ = -1;
   std::string feedback_;     // " | fb ..." once feedback() was called
   std::deque<bool> recent_;  // last episodes' final-step success, for the rate shown
-  std::chrono::steady_clock::time_point start_, last_draw_;
+  Clock clock_;
+  std::deque<Sample> samples_;  // (time, step) about once a second over the rate's window
+  std::chrono::steady_clock::time_point last_draw_;
 };
 
 }  // namespace lagea::experiments

@@ -1,0 +1,37 @@
+// The progress line's rate and ETA follow the last minute, not the whole session: a fast
+// warm-up must not promise a short update phase.
+#include "experiments/progress.h"
+
+#include <gtest/gtest.h>
+
+namespace lagea::experiments {
+namespace {
+
+using std::chrono::milliseconds;
+
+TEST(Progress, EtaFollowsTheRecentRateNotTheWarmUp) {
+  auto now = std::chrono::steady_clock::time_point{};
+  Progress p(nullptr, 100'000, [&now] { return now; });
+  // warm-up: 10,000 steps at 1,000 steps/s
+  for (int64_t step = 1; step <= 10'000; ++step) {
+    now += milliseconds(1);
+    p.update(step);
+  }
+  EXPECT_NEAR(p.steps_per_s(), 1000, 1);
+  // updates: 100 steps/s for two minutes
+  for (int64_t step = 10'001; step <= 22'000; ++step) {
+    now += milliseconds(10);
+    p.update(step);
+  }
+  EXPECT_NEAR(p.steps_per_s(), 100, 2);
+  EXPECT_NEAR(p.eta_s(), 78'000 / 100.0, 20);  // ~13 min left, not the ~1 min of the mean rate
+}
+
+TEST(Progress, NoRateBeforeTheFirstStep) {
+  Progress p(nullptr, 10);
+  EXPECT_EQ(p.steps_per_s(), 0);
+  EXPECT_LT(p.eta_s(), 0);
+}
+
+}  // namespace
+}  // namespace lagea::experiments
