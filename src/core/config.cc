@@ -149,6 +149,18 @@ void ConfigFieldCollector::choice(const char* key, std::string& field,
                      [&field] { return fmt::format("\"{}\"", field); }});
 }
 
+void ConfigFieldCollector::renamed(const char* key, const char* new_key) {
+  std::string full = prefix_ + key;
+  fields_.push_back({full,
+                     "renamed",
+                     fmt::format("now {}", new_key),
+                     {},
+                     [full, to = std::string(new_key)](std::string_view) {
+                       fail("config key '{}' is now '{}'", full, to);
+                     },
+                     [] { return std::string(); }});
+}
+
 void apply_override(std::vector<ConfigField>& fields, std::string_view assignment) {
   auto eq = assignment.find('=');
   if (eq == std::string_view::npos) {
@@ -221,6 +233,7 @@ std::string to_toml(const std::vector<ConfigField>& fields) {
   std::vector<std::string> order;
   std::map<std::string, std::vector<const ConfigField*>> sections;
   for (const auto& f : fields) {
+    if (f.type == "renamed") continue;
     auto dot = f.key.rfind('.');
     std::string section = dot == std::string::npos ? "" : f.key.substr(0, dot);
     if (!sections.count(section)) order.push_back(section);
@@ -241,6 +254,7 @@ std::string to_toml(const std::vector<ConfigField>& fields) {
 std::string describe(const std::vector<ConfigField>& fields) {
   std::string out;
   for (const auto& f : fields) {
+    if (f.type == "renamed") continue;
     std::string choices = f.choices.empty() ? "" : fmt::format(" [{}]", fmt::join(f.choices, "|"));
     out += fmt::format("  {} = {}{}  # {}\n", f.key, f.format(), choices, f.doc);
   }

@@ -45,6 +45,9 @@ class ConfigFieldCollector {
   // Choices from a registry (e.g. the method table's names).
   void choice(const char* key, std::string& field, std::vector<std::string> choices,
               const char* doc);
+  // A key of an earlier version that is now `new_key` (a full dotted path): setting it, by
+  // --set or in a TOML file, fails naming the new key. Not written to TOML or help.
+  void renamed(const char* key, const char* new_key);
   template <typename Section>
   void section(const char* key, Section& section) {
     ConfigFieldCollector inner(prefix_ + key + ".");

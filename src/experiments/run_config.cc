@@ -1,44 +1,16 @@
 #include "experiments/run_config.h"
 
-#include <cctype>
-#include <map>
-
 #include "core/config.h"
 #include "core/error.h"
 #include "tasks/registry.h"
 
 namespace lagea::experiments {
-namespace {
-
-// Keys of earlier versions, so an old config file or script gets a pointer, not a dead end.
-const std::map<std::string, std::string> kRenamedKeys = {
-    {"hook.camera", "frames.camera"},
-    {"hook.frame_size", "frames.size"},
-    {"hook.vlm_frame_size", "delivery.vlm_frame_size"},
-    {"hook.drain_timeout_s", "delivery.drain_timeout_s"},
-    {"hook.feedback_lag", "delivery.lag"},
-    {"hook.overlap_heads", "train.overlap_heads"},
-    {"feedback.deadline_s", "feedback.budget_s"},
-};
-
-void refuse_renamed_key(const std::string& assignment) {
-  std::string key = assignment.substr(0, assignment.find('='));
-  std::erase_if(key, [](unsigned char ch) { return std::isspace(ch); });
-  if (auto it = kRenamedKeys.find(key); it != kRenamedKeys.end()) {
-    fail("config key '{}' is now '{}'", key, it->second);
-  }
-}
-
-}  // namespace
 
 void configure(RunConfig& config, const std::string& file, const std::vector<std::string>& sets) {
   RunConfig changed = config;
   auto fields = config_fields(changed);
   if (!file.empty()) apply_toml_file(fields, file);
-  for (const auto& s : sets) {
-    refuse_renamed_key(s);
-    apply_override(fields, s);
-  }
+  for (const auto& s : sets) apply_override(fields, s);
   validate(changed);
   config = std::move(changed);
 }

@@ -91,6 +91,14 @@ struct RunConfig {
     v.section("text_encoder", text_encoder);
     v.section("feedback", feedback);
     v.section("shaping", shaping);
+    // keys of earlier versions, so an old config file or script gets a pointer, not a dead end
+    v.renamed("hook.camera", "frames.camera");
+    v.renamed("hook.frame_size", "frames.size");
+    v.renamed("hook.vlm_frame_size", "delivery.vlm_frame_size");
+    v.renamed("hook.drain_timeout_s", "delivery.drain_timeout_s");
+    v.renamed("hook.feedback_lag", "delivery.lag");
+    v.renamed("hook.overlap_heads", "train.overlap_heads");
+    v.renamed("feedback.deadline_s", "feedback.budget_s");
   }
 };
 

@@ -76,6 +76,31 @@ TEST(ConfigTest, OverridesApplyAllOrNothing) {
   EXPECT_EQ(c.inner.batch, 32);
 }
 
+struct RenamedConfig {
+  int lag = 1;
+  template <class V>
+  void visit(V& v) {
+    v("lag", lag, "episodes of delay");
+    v.renamed("old.lag", "lag");
+  }
+};
+
+// A moved key names its new home, from --set and from a TOML file alike, and is not written out.
+TEST(ConfigTest, RenamedKeysPointToTheirNewName) {
+  RenamedConfig c;
+  auto fields = config_fields(c);
+  try {
+    apply_toml_text(fields, "[old]\nlag = 2\n", "run.toml");
+    FAIL() << "a renamed key was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'old.lag' is now 'lag'"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(apply_overrides(c, {"old.lag=2"}), Error);
+  EXPECT_EQ(c.lag, 1);
+  EXPECT_EQ(to_toml(fields).find("old"), std::string::npos);
+  EXPECT_EQ(describe(fields).find("old"), std::string::npos);
+}
+
 struct RegistryConfig {
   std::string name = "a";
   template <class V>
