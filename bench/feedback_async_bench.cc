@@ -63,9 +63,7 @@ std::string valid_reply() {
       {"suggested_fix", "Go to the goal."},
       {"confidence", 0.5},
       {"summary", "The robot drifted away from the goal."}};
-  return nlohmann::json{
-      {"choices", {{{"message", {{"role", "assistant"}, {"content", reply.dump()}}}}}}}
-      .dump();
+  return net::chat_reply(reply.dump());
 }
 
 // Seconds to collect a.episodes episodes; `feedback` null means feedback off.

@@ -39,9 +39,7 @@ net::TestReply answer(const net::TestRequest& request, bool contradict, double d
                      {"suggested_fix", "Move to the goal."},
                      {"confidence", 0.5},
                      {"summary", "The arm moved but did not finish the task."}};
-  json body = {
-      {"choices", {{{"message", {{"role", "assistant"}, {"content", reflection.dump()}}}}}}};
-  return {.body = body.dump(), .delay_s = delay_s};
+  return {.body = net::chat_reply(reflection.dump()), .delay_s = delay_s};
 }
 
 struct Arm {

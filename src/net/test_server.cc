@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "core/error.h"
@@ -82,6 +83,11 @@ int unused_port() {
   ::close(fd);
   if (!ok) fail("cannot find a free loopback port");
   return ntohs(addr.sin_port);
+}
+
+std::string chat_reply(const std::string& content) {
+  nlohmann::json message = {{"role", "assistant"}, {"content", content}};
+  return nlohmann::json{{"choices", {{{"index", 0}, {"message", message}}}}}.dump();
 }
 
 }  // namespace lagea::net

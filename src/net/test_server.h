@@ -50,4 +50,8 @@ class TestServer {
 // A loopback port with nothing listening on it (connection refused), for failure tests.
 int unused_port();
 
+// The body of an OpenAI-compatible chat completion whose one choice's message says `content`
+// (what a VLM server answers), for scripted replies.
+std::string chat_reply(const std::string& content);
+
 }  // namespace lagea::net

@@ -270,9 +270,7 @@ std::unique_ptr<net::TestServer> slow_vlm(double delay_s) {
       {"suggested_fix", "Go to the goal."},
       {"confidence", 0.5},
       {"summary", "The hand drifted away from the goal."}};
-  nlohmann::json body = {
-      {"choices", {{{"message", {{"role", "assistant"}, {"content", reply.dump()}}}}}}};
-  return net::TestServer::sequence({{.body = body.dump(), .delay_s = delay_s}});
+  return net::TestServer::sequence({{.body = net::chat_reply(reply.dump()), .delay_s = delay_s}});
 }
 
 // delivery.wait = false: a reflection not there when its rows are due is dropped for them and
@@ -299,9 +297,7 @@ TEST(FeedbackChannel, DeadlineModeDropsLateReflectionsWaitModeWaits) {
 // A server whose every answer is unusable: each episode is counted failed, and once the failure
 // share passes delivery.warn_failure_rate (after 10 due) one warning line says so.
 TEST(FeedbackChannel, FailingServerIsCountedAndWarnedAboutOnce) {
-  nlohmann::json body = {
-      {"choices", {{{"message", {{"role", "assistant"}, {"content", "not a reflection"}}}}}}};
-  auto server = net::TestServer::sequence({{.body = body.dump()}});
+  auto server = net::TestServer::sequence({{.body = net::chat_reply("not a reflection")}});
   Driver d(
       tiny_config("lagea", {"feedback.vlm=openai:" + server->url() + "/v1", "feedback.num_frames=4",
                             "delivery.vlm_frame_size=16", "feedback.max_attempts=1"}),

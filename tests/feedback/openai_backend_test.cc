@@ -16,15 +16,10 @@
 namespace lagea::feedback {
 namespace {
 
+using net::chat_reply;
 using net::TestReply;
 using net::TestServer;
 using nlohmann::json;
-
-std::string chat(const std::string& content) {
-  return json{
-      {"choices", {{{"index", 0}, {"message", {{"role", "assistant"}, {"content", content}}}}}}}
-      .dump();
-}
 
 EpisodeRecord record_with_frames() {
   EpisodeRecord r = testing::pick_place({.close_gripper = false});
@@ -60,7 +55,7 @@ FeedbackResult reflect(TestServer& server, const FeedbackConfig& c = fast_config
 }
 
 TEST(OpenAiBackend, ValidReflectionWithFramesAndSchema) {
-  auto server = TestServer::sequence({{.body = chat(valid_reply().dump())}});
+  auto server = TestServer::sequence({{.body = chat_reply(valid_reply().dump())}});
   FeedbackResult r = reflect(*server);
   ASSERT_TRUE(r.ok()) << r.failure;
   ASSERT_TRUE(r.reflection);
@@ -93,8 +88,8 @@ TEST(OpenAiBackend, ValidReflectionWithFramesAndSchema) {
 }
 
 TEST(OpenAiBackend, InvalidJsonIsRetriedWithTheErrors) {
-  auto server = TestServer::sequence(
-      {{.body = chat("Sure! The robot failed.")}, {.body = chat(valid_reply().dump())}});
+  auto server = TestServer::sequence({{.body = chat_reply("Sure! The robot failed.")},
+                                      {.body = chat_reply(valid_reply().dump())}});
   FeedbackResult r = reflect(*server);
   ASSERT_TRUE(r.ok()) << r.failure;
   EXPECT_EQ(r.provenance.attempts, 2);
@@ -123,7 +118,7 @@ TEST(OpenAiBackend, EachViolationUntilAttemptsRunOutIsNoFeedback) {
   for (const auto& [name, mutate] : kinds) {
     json bad = valid_reply();
     mutate(bad);
-    auto server = TestServer::sequence({{.body = chat(bad.dump())}});
+    auto server = TestServer::sequence({{.body = chat_reply(bad.dump())}});
     FeedbackResult r = reflect(*server, retry);
     EXPECT_FALSE(r.ok()) << name;
     EXPECT_FALSE(r.reflection) << name;  // never a default filled in
@@ -138,7 +133,7 @@ TEST(OpenAiBackend, EachViolationUntilAttemptsRunOutIsNoFeedback) {
 TEST(OpenAiBackend, ContradictedOutcomeIsRepairedByDefault) {
   json contradicting = valid_reply();
   contradicting["outcome"] = "success";  // the episode failed
-  auto server = TestServer::sequence({{.body = chat(contradicting.dump())}});
+  auto server = TestServer::sequence({{.body = chat_reply(contradicting.dump())}});
   FeedbackResult r = reflect(*server);
   ASSERT_TRUE(r.ok()) << r.failure;
   EXPECT_EQ(r.reflection->outcome, "failure");
@@ -147,14 +142,14 @@ TEST(OpenAiBackend, ContradictedOutcomeIsRepairedByDefault) {
   EXPECT_EQ(r.provenance.attempts, 1);
   EXPECT_EQ(to_json(r.provenance)["repaired"], true);
   // a valid answer is not marked
-  auto valid = TestServer::sequence({{.body = chat(valid_reply().dump())}});
+  auto valid = TestServer::sequence({{.body = chat_reply(valid_reply().dump())}});
   EXPECT_FALSE(reflect(*valid).provenance.repaired);
 }
 
 TEST(OpenAiBackend, ServerErrorsAndRateLimitsAreRetriedWithBackoff) {
   auto server = TestServer::sequence({{.status = 500, .body = "overloaded"},
                                       {.status = 429, .body = "slow down"},
-                                      {.body = chat(valid_reply().dump())}});
+                                      {.body = chat_reply(valid_reply().dump())}});
   FeedbackResult r = reflect(*server);
   ASSERT_TRUE(r.ok()) << r.failure;
   EXPECT_EQ(r.provenance.attempts, 1);  // one VLM attempt, three HTTP requests
@@ -179,7 +174,7 @@ TEST(OpenAiBackend, ConnectionRefusedIsNoFeedback) {
 }
 
 TEST(OpenAiBackend, SlowerThanTimeoutIsNoFeedback) {
-  auto server = TestServer::sequence({{.body = chat(valid_reply().dump()), .delay_s = 0.5}});
+  auto server = TestServer::sequence({{.body = chat_reply(valid_reply().dump()), .delay_s = 0.5}});
   FeedbackConfig c = fast_config();
   c.http.read_timeout_s = 0.1;
   c.http.max_attempts = 1;
@@ -189,7 +184,7 @@ TEST(OpenAiBackend, SlowerThanTimeoutIsNoFeedback) {
 }
 
 TEST(OpenAiBackend, HugeBodyIsNoFeedback) {
-  auto server = TestServer::sequence({{.body = chat(std::string(2 << 20, 'a'))}});
+  auto server = TestServer::sequence({{.body = chat_reply(std::string(2 << 20, 'a'))}});
   FeedbackConfig c = fast_config();
   c.http.max_response_bytes = 256 << 10;
   FeedbackResult r = reflect(*server, c);
@@ -199,15 +194,16 @@ TEST(OpenAiBackend, HugeBodyIsNoFeedback) {
 }
 
 TEST(OpenAiBackend, ReplyWithoutContentIsAViolation) {
-  auto server =
-      TestServer::sequence({{.body = R"({"choices": []})"}, {.body = chat(valid_reply().dump())}});
+  auto server = TestServer::sequence(
+      {{.body = R"({"choices": []})"}, {.body = chat_reply(valid_reply().dump())}});
   FeedbackResult r = reflect(*server);
   ASSERT_TRUE(r.ok()) << r.failure;
   EXPECT_EQ(r.provenance.attempts, 2);
 }
 
 TEST(OpenAiBackend, FreeformSendsNoSchemaAndKeepsTheText) {
-  auto server = TestServer::sequence({{.body = chat("The gripper stayed open over the puck.")}});
+  auto server =
+      TestServer::sequence({{.body = chat_reply("The gripper stayed open over the puck.")}});
   FeedbackConfig c = fast_config();
   c.mode = "freeform";
   FeedbackResult r = reflect(*server, c);
@@ -225,7 +221,7 @@ TEST(OpenAiBackend, ApiKeyNeverReachesLogsOrFiles) {
   const std::string key = "sk-lagea-test-0d9c1e77";
   ::setenv("LAGEA_TEST_VLM_KEY", key.c_str(), 1);
   auto server = TestServer::sequence({{.status = 500, .body = "Authorization failed?"},
-                                      {.body = chat("not json")},
+                                      {.body = chat_reply("not json")},
                                       {.status = 401, .body = "bad key"}});
   FeedbackConfig c = fast_config();
   c.http.api_key_env = "LAGEA_TEST_VLM_KEY";
@@ -314,7 +310,7 @@ namespace {
 
 // budget_s bounds a reflection's time over all its attempts: past it, no feedback.
 TEST(OpenAiBackend, TimeBudgetStopsFurtherAttempts) {
-  auto server = TestServer::sequence({{.body = chat("not json"), .delay_s = 0.1}});
+  auto server = TestServer::sequence({{.body = chat_reply("not json"), .delay_s = 0.1}});
   FeedbackConfig c = fast_config();
   c.budget_s = 0.3;
   FeedbackResult r = reflect(*server, c);

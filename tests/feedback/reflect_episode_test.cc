@@ -41,8 +41,7 @@ TEST(ReflectEpisode, SendsRenderedFramesToAVlmServer) {
                 {"suggested_fix", "(n/a)"},
                 {"confidence", 0.8},
                 {"summary", "The hand reached the goal."}};
-  json body = {{"choices", {{{"message", {{"role", "assistant"}, {"content", reply.dump()}}}}}}};
-  auto server = net::TestServer::sequence({{.body = body.dump()}});
+  auto server = net::TestServer::sequence({{.body = net::chat_reply(reply.dump())}});
   ReflectOptions o;
   o.env.task = "reach-v2";
   o.frame_size = 32;
