@@ -45,7 +45,6 @@ struct Family {
   int substeps = 1;                  // mj_step calls per env step (frame skip)
   std::string default_camera;        // training frames, goal images and videos by default
   std::vector<std::string> cameras;  // every scene of the family has these
-  double success_threshold = 0;      // family-wide success distance (m); 0: each task's own
   double dense_reward_scale = 1;     // dense reward = scale x the task's shaping in [0, 1]
   std::string upstream_dir;          // sub-folder of --assets holding the upstream scenes
   std::vector<TaskFactory> tasks;    // in listing order

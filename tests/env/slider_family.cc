@@ -8,7 +8,7 @@ namespace {
 
 using tasks::Vec3;
 
-constexpr double kThreshold = 0.02;  // success: pointer within 2 cm of the goal (family-wide)
+constexpr double kThreshold = 0.02;  // success: pointer within 2 cm of the goal (every slider task)
 constexpr double kGoalRange = 0.2;   // goals uniform in [-0.2, 0.2]^2
 
 // The pointer is the robot: its motors take the action, its state is the observation
@@ -117,7 +117,6 @@ tasks::Family spec() {
           .substeps = 4,
           .default_camera = "overhead",
           .cameras = {"overhead", "side"},
-          .success_threshold = kThreshold,
           .tasks = {make_slider_reach, make_slider_unstable},
           .make_embodiment = make_slider};
 }

@@ -63,7 +63,6 @@ Family metaworld_family() {
       .substeps = 5,
       .default_camera = "corner2",  // the LaGEA training camera
       .cameras = {"topview", "corner", "corner2", "corner3", "behindGripper", "gripperPOV"},
-      .success_threshold = 0,  // each task has its own
       // Dense rewards span 0..10 as upstream's shaped rewards do: SAC's temperature (alpha 1 at
       // the start) is tuned to that scale, and a 0..1 reward is drowned by the entropy bonus.
       .dense_reward_scale = 10.0,
