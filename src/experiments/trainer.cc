@@ -97,13 +97,12 @@ class Trainer {
         dir_{o.run_dir},
         env_(o.make_env(config_.env)),
         frames_(make_frames(config_, *env_)),
-        method_(config_, *env_, frames_ ? &*frames_ : nullptr),
-        buffer_(replay_layout(*env_, frames_ ? &*frames_ : nullptr, method_),
-                config_.replay.capacity),
+        method_(config_, *env_, frames()),
+        buffer_(replay_layout(*env_, frames(), method_), config_.replay.capacity),
         batch_(buffer_.layout(), config_.sac.batch_size),
         reward_(config_.sac.batch_size),
         stats_(stat_columns(method_).size()),
-        feedback_(make_feedback(config_, *env_, frames_ ? &*frames_ : nullptr, method_, dir_)),
+        feedback_(make_feedback(config_, *env_, frames(), method_, dir_)),
         agents_(config_, env_->obs_dim(), env_->action_dim(), method_.method().relay()),
         action_(env_->action_dim()),
         rng_(stream_rng(config_.env.seed, RngStream::kLoop)),
@@ -267,6 +266,8 @@ class Trainer {
     logs_.emplace(dir_, stat_columns(method_), &state_);
     wall_before_ = state_.wall_s;
   }
+
+  const FrameEncoder* frames() const { return frames_ ? &*frames_ : nullptr; }
 
   double wall_s() const {
     return wall_before_ + std::chrono::duration<double>(Clock::now() - session_start_).count();
