@@ -149,15 +149,19 @@ struct RhoConfig {
 
 // Relay RL (FuRL): a plain sparse-reward agent takes turns with the main agent.
 struct RelayConfig {
+  bool enabled = false;
   std::string freqs = "50,100,150,200";
   double noise_std = 0.2;
   int stop_after_positive = 2500;
 
   template <class V>
   void visit(V& v) {
+    v("enabled", enabled,
+      "lagea also runs relay RL (reference code; Algorithm 1 has none); relay, furl* always do");
     v("freqs", freqs, "comma-separated relay_freq choices drawn per episode (FuRL)");
     v("noise_std", noise_std, "std of the plain agent's action noise (FuRL)");
-    v("stop_after_positive", stop_after_positive, "success frames after which relay stops (FuRL)");
+    v("stop_after_positive", stop_after_positive,
+      "positive-path frames after which relay stops (FuRL)");
   }
 };
 

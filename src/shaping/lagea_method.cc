@@ -21,10 +21,10 @@ double mean_where(const at::Tensor& x, const at::Tensor& mask) {
 class Lagea : public MethodBase {
  public:
   explicit Lagea(const MethodArgs& args)
-      : MethodBase(args, false),
+      : MethodBase(args, args.config.relay.enabled),
         heads_(dims_, config_.heads, Rng::derive(seed_, kHeadStream).next_u64()),
         key_rng_(Rng::derive(seed_, kKeyFrameStream)),
-        col_(declare(columns_, config_.ranking.enabled)) {
+        col_(declare(columns_, config_.ranking.enabled, relay_.has_value())) {
     if (config_.ranking.enabled) {
       ranker_.emplace(config_.ranking, true, Rng::derive(seed_, kRankStream).next_u64());
     }
@@ -117,10 +117,13 @@ class Lagea : public MethodBase {
     at::Tensor loss = a.lambda_bce * bce + a.lambda_nce * nce;
     stats.set(col_.loss_bce, bce.item<double>());
     stats.set(col_.loss_nce, nce.item<double>());
-    if (step >= a.sym_start_step && seen_success_) {
+    // L_sym over the rows with feedback only: the others all carry the same E_f(0)
+    at::Tensor fb_rows = (in.has_feedback > 0.5).nonzero().squeeze(1);
+    if (step >= a.sym_start_step && seen_success_ && fb_rows.size(0) >= 2) {
       at::Tensor proximity = ((z.matmul(z_g) + 1.0) / 2.0).detach();
-      SymLoss sym =
-          sym_loss(z, z_f, b.key_weight * (0.5 + 0.5 * y) * proximity * in.has_feedback, a);
+      at::Tensor w = b.key_weight * (0.5 + 0.5 * y) * proximity;
+      SymLoss sym = sym_loss(z.index_select(0, fb_rows), z_f.index_select(0, fb_rows),
+                             w.index_select(0, fb_rows), a);
       loss = loss + sym.total;
       stats.set(col_.loss_sym, sym.total.item<double>());
     }
@@ -146,6 +149,9 @@ class Lagea : public MethodBase {
     stats.set(col_.progress, r.progress);
     stats.set(col_.success_ema, success_ema_);
     stats.set(col_.reward_mean, r.reward.mean().item<double>());
+    if (relay_) stats.set(col_.relay_active, relay_->active() ? 1.0 : 0.0);
+    auto signal = named(signal_stats(in, r, config_.reward));
+    for (size_t i = 0; i < signal.size(); ++i) stats.set(col_.signal[i], signal[i].second);
     // the paper's discrimination gap: mean <z_t, z_f> on success rows minus on failure rows
     at::Tensor psi = feedback_psi(in.z_after, in.z_f);
     at::Tensor fb = has_fb > 0.5, win = (b.success > 0.5).logical_and(fb);
@@ -158,9 +164,10 @@ class Lagea : public MethodBase {
   // The metric columns, in metrics.csv order ("alpha_fb": SAC's temperature owns "alpha").
   struct Columns {
     Column reward_mean, r_goal, r_fb, alpha_fb, r_tilde, rho, progress, success_ema, loss_bce,
-        loss_nce, loss_sym, loss_ranking = -1, discrimination_gap;
+        loss_nce, loss_sym, loss_ranking = -1, discrimination_gap, relay_active = -1;
+    std::vector<Column> signal;  // signal_stats, in named() order
   };
-  static Columns declare(StatColumns& c, bool ranking) {
+  static Columns declare(StatColumns& c, bool ranking, bool relay) {
     Columns k;
     k.reward_mean = c.add("reward_mean"), k.r_goal = c.add("r_goal"), k.r_fb = c.add("r_fb");
     k.alpha_fb = c.add("alpha_fb"), k.r_tilde = c.add("r_tilde"), k.rho = c.add("rho");
@@ -168,6 +175,8 @@ class Lagea : public MethodBase {
     k.loss_bce = c.add("loss_bce"), k.loss_nce = c.add("loss_nce"), k.loss_sym = c.add("loss_sym");
     if (ranking) k.loss_ranking = c.add("loss_ranking");
     k.discrimination_gap = c.add("discrimination_gap");
+    if (relay) k.relay_active = c.add("relay_active");
+    for (const auto& [name, value] : named(SignalStats{})) k.signal.push_back(c.add(name));
     return k;
   }
 

@@ -64,8 +64,10 @@ SymLoss sym_loss(const at::Tensor& z_img, const at::Tensor& z_f, const at::Tenso
   return out;
 }
 
-at::Tensor margin_loss(const at::Tensor& high, const at::Tensor& low, double margin) {
-  return torch::relu(margin + low - high).mean();
+at::Tensor margin_loss(const at::Tensor& high, const at::Tensor& low, double margin,
+                       const at::Tensor& mask) {
+  at::Tensor hinge = torch::relu(margin + low - high);
+  return (mask.defined() ? hinge * mask : hinge).mean();
 }
 
 at::Tensor goal_ranking_loss(const at::Tensor& score, const at::Tensor& goal_dist, double margin,
@@ -73,8 +75,7 @@ at::Tensor goal_ranking_loss(const at::Tensor& score, const at::Tensor& goal_dis
   // pair (i, j): row i is closer to the goal than row j by more than dist_margin
   at::Tensor closer = (goal_dist.unsqueeze(0) - goal_dist.unsqueeze(1)) > dist_margin;
   at::Tensor gap = score.unsqueeze(1) - score.unsqueeze(0);  // score_i - score_j
-  if (!closer.any().item<bool>()) return score.sum() * 0.0;
-  return torch::relu(margin - gap).masked_select(closer).mean();
+  return (torch::relu(margin - gap) * closer.to(score.scalar_type())).sum() / score.size(0);
 }
 
 }  // namespace lagea::shaping

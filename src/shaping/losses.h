@@ -31,11 +31,14 @@ struct SymLoss {
 SymLoss sym_loss(const at::Tensor& z_img, const at::Tensor& z_f, const at::Tensor& w,
                  const AlignConfig& config);
 
-// mean relu(margin + low - high): `high` must beat `low` by margin.
-at::Tensor margin_loss(const at::Tensor& high, const at::Tensor& low, double margin);
+// mean_i relu(margin + low_i - high_i) * mask_i over all rows (FuRL): `high` must beat `low` by
+// margin where mask_i = 1; an undefined mask counts every row.
+at::Tensor margin_loss(const at::Tensor& high, const at::Tensor& low, double margin,
+                       const at::Tensor& mask = {});
 
 // Pre-success ranking over all pairs of the batch: when raw goal distance d_j exceeds d_i by more
-// than dist_margin, score_i must beat score_j by margin. Mean over such pairs (zero if none).
+// than dist_margin, score_i must beat score_j by margin. Summed over such pairs and divided by the
+// batch size B (FuRL), not averaged over the pairs that count.
 at::Tensor goal_ranking_loss(const at::Tensor& score, const at::Tensor& goal_dist, double margin,
                              double dist_margin);
 

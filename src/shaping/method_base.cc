@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "shaping/ranking.h"
 #include "shaping/state_archive.h"
 
 namespace lagea::shaping {
@@ -51,7 +52,7 @@ KeyFrames MethodBase::on_episode_end(const Episode& episode) {
   int hits = static_cast<int>(std::count(episode.success.begin(), episode.success.end(), 1));
   success_ema_ += config_.rho.ema_rate * ((hits > 0 ? 1.0 : 0.0) - success_ema_);
   seen_success_ = seen_success_ || hits > 0;
-  if (relay_) relay_->end_episode(hits);
+  if (relay_) relay_->end_episode(static_cast<int>(positive_path_length(episode.success)));
   return {{}, std::vector<float>(episode.success.size(), 1.0f)};
 }
 
@@ -115,6 +116,7 @@ void MethodBase::declare_fuzzy_columns() {
   c.reward_mean = columns_.add("reward_mean");
   c.success_ema = columns_.add("success_ema");
   c.vlm_score = columns_.add("vlm_score");
+  c.vlm_score_std = columns_.add("vlm_score_std");
   if (relay_) c.relay_active = columns_.add("relay_active");
   fuzzy_ = c;
 }
@@ -124,6 +126,8 @@ UpdateResult MethodBase::fuzzy_reward(const Batch& batch, const at::Tensor& scor
   UpdateResult out{.stats = Stats(columns_)};
   out.reward = (batch.r_task + config_.vlm_scale * score).detach();
   out.stats.set(fuzzy_->vlm_score, score.mean().item<double>());
+  // the batch spread of the score is the signal the critic can use; its mean is a bias
+  out.stats.set(fuzzy_->vlm_score_std, score.std(/*unbiased=*/false).item<double>());
   out.stats.set(fuzzy_->reward_mean, out.reward.mean().item<double>());
   out.stats.set(fuzzy_->success_ema, success_ema_);
   if (relay_) out.stats.set(fuzzy_->relay_active, relay_->active() ? 1.0 : 0.0);

@@ -62,7 +62,7 @@ class MethodBase : public Method {
 
  private:
   struct FuzzyColumns {
-    Column reward_mean, success_ema, vlm_score, relay_active = -1;
+    Column reward_mean, success_ema, vlm_score, vlm_score_std, relay_active = -1;
   };
   std::optional<FuzzyColumns> fuzzy_;
 };

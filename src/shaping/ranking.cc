@@ -56,20 +56,29 @@ Ranker::Ranker(const RankingConfig& config, bool use_goal, uint64_t seed)
       positives_(config.store_capacity),
       negatives_(config.store_capacity) {}
 
+int64_t positive_path_length(const std::vector<uint8_t>& success) {
+  auto first = std::find(success.begin(), success.end(), uint8_t{1});
+  if (first == success.end()) return 0;
+  auto end = std::find(first, success.end(), uint8_t{0});
+  return end - success.begin();
+}
+
+at::Tensor positive_rows(const at::Tensor& frames, int64_t n, int lag) {
+  at::Tensor step = torch::arange(n, torch::kLong);
+  at::Tensor valid = step >= lag;
+  at::Tensor partner = torch::where(valid, step - lag, step);
+  at::Tensor path = frames.slice(0, 0, n);
+  return torch::cat(
+      {path, frames.index_select(0, partner), valid.to(frames.scalar_type()).unsqueeze(1)}, 1);
+}
+
 void Ranker::add_episode(const at::Tensor& frames, const std::vector<uint8_t>& success) {
-  std::vector<int64_t> hits, lagged;
-  for (int64_t t = 0; t < static_cast<int64_t>(success.size()); ++t) {
-    if (!success[t]) continue;
-    hits.push_back(t);
-    lagged.push_back(std::max<int64_t>(0, t - config_.lag));
-  }
-  if (hits.empty()) {
+  int64_t n = positive_path_length(success);
+  if (n == 0) {
     negatives_.add(frames);
     return;
   }
-  at::Tensor now = frames.index_select(0, torch::tensor(hits, torch::kLong));
-  at::Tensor before = frames.index_select(0, torch::tensor(lagged, torch::kLong));
-  positives_.add(torch::cat({now, before}, 1));
+  positives_.add(positive_rows(frames, n, config_.lag));
 }
 
 at::Tensor Ranker::loss(const ProjectionHeads& heads, const at::Tensor& z_y,
@@ -81,10 +90,11 @@ at::Tensor Ranker::loss(const ProjectionHeads& heads, const at::Tensor& z_y,
     at::Tensor dist = (frames_after - goal).norm(2, 1);
     return goal_ranking_loss(z_after.matmul(z_y), dist, config_.margin, config_.goal_margin);
   }
-  at::Tensor pairs = positives_.sample(config_.sample, rng_);
-  int64_t d = pairs.size(1) / 2;
-  at::Tensor s_pos = score(pairs.slice(1, 0, d));
-  at::Tensor loss = margin_loss(s_pos, score(pairs.slice(1, d)), config_.margin);
+  at::Tensor rows = positives_.sample(config_.sample, rng_);
+  int64_t d = (rows.size(1) - 1) / 2;
+  at::Tensor s_pos = score(rows.slice(1, 0, d));
+  at::Tensor valid = rows.select(1, 2 * d);
+  at::Tensor loss = margin_loss(s_pos, score(rows.slice(1, d, 2 * d)), config_.margin, valid);
   if (negatives_.size() > 0) {
     loss =
         loss + margin_loss(s_pos, score(negatives_.sample(config_.sample, rng_)), config_.margin);
@@ -94,13 +104,14 @@ at::Tensor Ranker::loss(const ProjectionHeads& heads, const at::Tensor& z_y,
 
 void Ranker::save(torch::serialize::OutputArchive& archive) const {
   write_text(archive, "rng", rng_.save());
-  write_nested(archive, "positives", [this](auto& sub) { positives_.save(sub); });
+  // "positive_paths": rows of width 2 Di + 1; older checkpoints stored success frames only
+  write_nested(archive, "positive_paths", [this](auto& sub) { positives_.save(sub); });
   write_nested(archive, "negatives", [this](auto& sub) { negatives_.save(sub); });
 }
 
 void Ranker::load(torch::serialize::InputArchive& archive) {
   rng_.restore(read_text(archive, "rng"));
-  read_nested(archive, "positives", [this](auto& sub) { positives_.load(sub); });
+  read_nested(archive, "positive_paths", [this](auto& sub) { positives_.load(sub); });
   read_nested(archive, "negatives", [this](auto& sub) { negatives_.load(sub); });
 }
 

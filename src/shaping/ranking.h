@@ -1,6 +1,7 @@
 // FuRL's ranking alignment of E_i and E_t on score = cos(z_t, z_y). Before the first success,
-// batch frames nearer the goal image (raw L2) must score higher; afterwards, success frames must
-// beat both the frame `lag` steps before them and frames of failed episodes, drawn from two stores.
+// batch frames nearer the goal image (raw L2) must score higher; afterwards, frames on a path to
+// success must beat both the frame `lag` steps earlier on that path and frames of failed
+// episodes, drawn from two stores (method.md "What FuRL stores").
 #pragma once
 
 #include <ATen/core/Tensor.h>
@@ -39,20 +40,31 @@ class EmbeddingStore {
   at::Tensor data_;
 };
 
+// FuRL's positive path of an episode: every step from 0 up to and including the first success,
+// then the run of consecutive successes right after it. Its length; 0 without a success.
+int64_t positive_path_length(const std::vector<uint8_t>& success);
+
+// The positive-store rows of an episode's path of `n` frames: (x_t, x_{t-lag}, valid) per step t,
+// width 2 Di + 1. Steps t < lag are stored but are no valid anchor: valid = 0, partner = x_t.
+at::Tensor positive_rows(const at::Tensor& frames, int64_t n, int lag);
+
 class Ranker {
  public:
   // use_goal = false is "FuRL w/o goal image": no ranking before the first success.
   Ranker(const RankingConfig& config, bool use_goal, uint64_t seed);
 
-  // Success frames, paired with the frame `lag` steps earlier in the same episode (clamped to the
-  // first frame), go to the positive store; all frames of an episode without success go to the
-  // negative store. Pairing here, inside one episode, avoids the reference's lag-index bug.
+  // An episode with a success stores its positive path (positive_rows); every frame of an episode
+  // without one goes to the negative store. Pairing here, inside one episode, avoids the
+  // reference's lag-index bug.
   void add_episode(const at::Tensor& frames, const std::vector<uint8_t>& success);
   bool has_positives() const { return positives_.size() > 0; }
   int64_t positives() const { return positives_.size(); }
 
-  // The ranking loss for the current heads. `z_after` (B x d) = norm E_i of the batch's frames
-  // after the action (with gradient), `frames_after` (B x Di) and `goal` (Di) raw, `z_y` (d).
+  // The ranking loss for the current heads, normalised as FuRL's: each hinge term summed over its
+  // pairs and divided by the number of rows it draws from (batch or store sample), so pairs that
+  // do not count add zeros rather than raising the others' weight. `z_after` (B x d) = norm E_i of
+  // the batch's frames after the action (with gradient), `frames_after` (B x Di) and `goal` (Di)
+  // raw, `z_y` (d).
   at::Tensor loss(const ProjectionHeads& heads, const at::Tensor& z_y, const at::Tensor& z_after,
                   const at::Tensor& frames_after, const at::Tensor& goal);
 
@@ -64,7 +76,7 @@ class Ranker {
   RankingConfig config_;
   bool use_goal_;
   Rng rng_;
-  EmbeddingStore positives_;  // (x_t, x_{t-lag}) concatenated: width 2 Di
+  EmbeddingStore positives_;  // positive_rows: width 2 Di + 1
   EmbeddingStore negatives_;  // width Di
 };
 

@@ -47,7 +47,7 @@ Agent RelaySchedule::agent_at(int step) const {
   return first_agent == main_first_ ? Agent::kMain : Agent::kPlain;
 }
 
-void RelaySchedule::end_episode(int success_frames) { positives_ += success_frames; }
+void RelaySchedule::end_episode(int positive_frames) { positives_ += positive_frames; }
 
 void RelaySchedule::save(torch::serialize::OutputArchive& archive) const {
   write_text(archive, "rng", rng_.save());

@@ -1,6 +1,7 @@
 // Relay RL (FuRL): within an episode, control alternates between the main agent and a plain
-// sparse-reward agent every relay_freq steps; relay stops for good once enough success frames
-// were seen. The loop owns both agents; this class only says who acts.
+// sparse-reward agent every relay_freq steps; relay stops for good once enough positive frames
+// (FuRL's positive paths, ranking.h) were seen. The loop owns both agents; this class only says who
+// acts.
 #pragma once
 
 #include <vector>
@@ -25,8 +26,8 @@ class RelaySchedule {
   void begin_episode();
   // Who acts at step t of the current episode; always kMain once relay has stopped.
   Agent agent_at(int step) const;
-  // Counts the episode's success frames; stops relay for good past the threshold.
-  void end_episode(int success_frames);
+  // Counts the episode's positive frames; stops relay for good past the threshold.
+  void end_episode(int positive_frames);
 
   bool active() const { return positives_ < config_.stop_after_positive; }
   int freq() const { return freq_; }

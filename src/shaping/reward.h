@@ -5,15 +5,24 @@
 
 #include <ATen/core/Tensor.h>
 
+#include <utility>
+#include <vector>
+
 #include "shaping/config.h"
 
 namespace lagea::shaping {
 
+// The arguments of phi's two tanh terms, (0.5(<z,a>+1) - 0.5)/tau for a = z_y, z_g   (B x 2)
+at::Tensor goal_potential_args(const at::Tensor& z, const at::Tensor& z_y, const at::Tensor& z_g,
+                               double tau);
 // phi = 0.5 [tanh((0.5(<z,z_y>+1) - 0.5)/tau) + tanh((0.5(<z,z_g>+1) - 0.5)/tau)]   (B)
 at::Tensor goal_potential(const at::Tensor& z, const at::Tensor& z_y, const at::Tensor& z_g,
                           double tau);
 // psi = <z, z_f> row by row   (B)
 at::Tensor feedback_potential(const at::Tensor& z, const at::Tensor& z_f);
+// (gamma after - before) / tau, the argument of potential_delta's tanh
+at::Tensor potential_delta_arg(const at::Tensor& before, const at::Tensor& after, double gamma,
+                               double tau);
 // tanh((gamma after - before) / tau)
 at::Tensor potential_delta(const at::Tensor& before, const at::Tensor& after, double gamma,
                            double tau);
@@ -53,5 +62,26 @@ struct ShapedReward {
 // The whole chain: potentials, deltas (or absolute potentials), fusion, rho, failure mask.
 ShapedReward shaped_reward(const ShapedInputs& in, double success_ema, const RewardConfig& reward,
                            const RhoConfig& rho);
+
+// A tanh argument counts as saturated from here: tanh(2) = 0.964, slope 0.07, so a change of
+// the argument there barely moves the reward.
+constexpr double kSaturatedArg = 2.0;
+
+// Whether the shaping carries a signal, beyond batch means that potential-based deltas keep near
+// zero by construction. Means and population stds over the batch; "feedback" statistics over the
+// rows with feedback (NaN when none has); delta saturation NaN under reward.absolute.
+struct SignalStats {
+  double cos_goal_mean, cos_goal_std;    // <z_t, z_g>, frames after the action
+  double cos_instr_mean, cos_instr_std;  // <z_t, z_y>
+  double psi_mean, psi_std;              // <z_t, z_f> (feedback rows)
+  double phi_saturated;     // fraction of phi's tanh arguments (both terms, t and t+1) saturated
+  double r_goal_saturated;  // fraction of r_goal's delta arguments saturated
+  double r_fb_saturated;    // fraction of r_fb's delta arguments saturated (feedback rows)
+  double r_goal_std, r_fb_std;
+  double shaping_mean, shaping_std;  // the term the critic gets on top of r_task: m rho r~
+};
+SignalStats signal_stats(const ShapedInputs& in, const ShapedReward& r, const RewardConfig& reward);
+// (metrics column, value) of every field, in a fixed order.
+std::vector<std::pair<const char*, double>> named(const SignalStats& s);
 
 }  // namespace lagea::shaping

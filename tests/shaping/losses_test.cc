@@ -137,11 +137,18 @@ TEST(MarginLoss, HingeOnTheGap) {
   EXPECT_NEAR(margin_loss(vec({0.5f, 0.3f}), vec({0.2f, 0.4f}), 0.1).item<double>(), 0.1, 1e-6);
 }
 
+TEST(MarginLoss, MaskedRowsAddZeroButStillCountInTheMean) {
+  // FuRL: (hinge * mask) averaged over the whole sample: rows 0.2 and 0.4 hinge, row 1 masked
+  at::Tensor high = vec({0.3f, 0.0f, 0.1f}), low = vec({0.4f, 0.9f, 0.4f});
+  EXPECT_NEAR(margin_loss(high, low, 0.1, vec({1, 0, 1})).item<double>(), (0.2 + 0.4) / 3, 1e-6);
+}
+
 TEST(GoalRankingLoss, OnlyPairsWithClearlyDifferentGoalDistance) {
   // pairs with d_j - d_i > 0.25: (0,1) and (0,2); (1,2) differ by 0.1 only
-  // relu(0.1 - (0.3 - 0.25)) = 0.05, relu(0.1 - (0.3 - 0.5)) = 0.3 -> mean 0.175
+  // relu(0.1 - (0.3 - 0.25)) = 0.05, relu(0.1 - (0.3 - 0.5)) = 0.3; FuRL sums over the pairs and
+  // divides by the batch size 3 (not by the 2 pairs that count)
   at::Tensor got = goal_ranking_loss(vec({0.3f, 0.25f, 0.5f}), vec({0.0f, 0.5f, 0.6f}), 0.1, 0.25);
-  EXPECT_NEAR(got.item<double>(), 0.175, 1e-6);
+  EXPECT_NEAR(got.item<double>(), (0.05 + 0.3) / 3, 1e-6);
   EXPECT_EQ(goal_ranking_loss(vec({0.3f, 0.2f}), vec({0.1f, 0.2f}), 0.1, 0.25).item<double>(), 0.0);
 }
 

@@ -2,12 +2,14 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <cmath>
 #include <filesystem>
 #include <numeric>
 
 #include "core/error.h"
 #include "shaping/methods.h"
 #include "shaping/ranking.h"
+#include "shaping/reward.h"
 
 namespace lagea::shaping {
 namespace {
@@ -309,24 +311,108 @@ TEST(Furl, GoalRankingTrainsBeforeTheFirstSuccessOnlyWithTheGoalImage) {
   EXPECT_FALSE(torch::equal(with_goal->update(b, 0).reward, with_goal->update(b, 1).reward));
 }
 
-TEST(Furl, RankingLiftsSuccessFramesAboveFailures) {
+// Episode frames that walk from a start look through a waypoint look to the success look, each
+// leg `leg` steps; success from step 2 * leg on.
+struct Walk {
+  at::Tensor start, waypoint;
+  Episode episode(World& w, int steps, int leg) const {
+    Episode e;
+    at::Tensor t = torch::arange(steps, torch::kFloat).unsqueeze(1);
+    at::Tensor first = (t / leg).clamp_max(1.0), second = ((t - leg) / leg).clamp(0.0, 1.0);
+    at::Tensor look = (1 - first) * start + first * waypoint;
+    e.frame_emb = (1 - second) * look + second * w.success_frame +
+                  0.3 * torch::randn({steps, kDims.image}, w.gen);
+    for (int i = 0; i < steps; ++i) e.success.push_back(i >= 2 * leg);
+    return e;
+  }
+};
+
+// FuRL stores the whole path to the first success and ranks each frame above the one 10 steps
+// earlier, so the score rises along the path, also on its first leg, far from any success frame.
+// (The earlier reading stored success frames only and left the first leg untaught.)
+TEST(Furl, RankingTeachesTheScoreToRiseAlongThePathToSuccess) {
   World w;
   ShapingConfig c;
   c.ranking.sample = 64;  // keeps the test fast; the default is the SAC batch size
   auto m = make("furl-no-goal", w, c);
-  m->on_episode_end(w.episode(100, true));
-  m->on_episode_end(w.episode(100, false));
-  auto margin = [&](int64_t step) {
-    Batch b = w.batch(64, 0.5f, *m);
-    at::Tensor score = (m->update(b, step).reward - b.r_task) / 0.05;
-    at::Tensor y = b.success > 0.5;
-    return score.masked_select(y).mean().item<double>() -
-           score.masked_select(~y).mean().item<double>();
+  Walk walk{torch::randn({kDims.image}, w.gen), torch::randn({kDims.image}, w.gen)};
+  for (int e = 0; e < 4; ++e) m->on_episode_end(walk.episode(w, 60, 20));
+  m->on_episode_end(w.episode(60, false));
+  Episode probe = walk.episode(w, 20, 20);  // held out: the first leg only
+  auto rise = [&](int64_t step) {           // mean score of its last 5 frames minus its first 5
+    Batch b = w.batch(20, 0.0f, *m);
+    b.frame_emb_after = probe.frame_emb;
+    at::Tensor score = (m->update(b, step).reward - b.r_task) / c.vlm_scale;
+    return score.slice(0, 15).mean().item<double>() - score.slice(0, 0, 5).mean().item<double>();
   };
-  double before = margin(0);
-  for (int i = 1; i < 300; ++i) margin(i);
-  EXPECT_GT(margin(300), before + 0.4);
-  EXPECT_EQ(m->relay()->positives(), 50);
+  double before = rise(0);
+  for (int i = 1; i < 300; ++i) rise(i);
+  double after = rise(300);
+  EXPECT_GT(after, 0.2);
+  EXPECT_GT(after, before + 0.2);
+}
+
+// Relay stops on FuRL's positive count (the stored paths), not on the number of success frames.
+TEST(Furl, RelayStopsWhenThePositiveStoreHoldsTheThreshold) {
+  World w;
+  ShapingConfig c;
+  c.relay.stop_after_positive = 50;
+  auto m = make("furl", w, c);
+  Episode e = w.episode(60, false);
+  e.success.assign(60, 0);
+  e.success[29] = 1;  // one success frame; the positive path is frames 0..29
+  m->on_episode_end(e);
+  EXPECT_EQ(m->relay()->positives(), 30);
+  EXPECT_TRUE(m->relay()->active());
+  m->on_episode_end(e);
+  EXPECT_EQ(m->relay()->positives(), 60);
+  EXPECT_FALSE(m->relay()->active());
+}
+
+TEST(Lagea, RelayIsASwitchOffByDefault) {
+  World w;
+  auto plain = make("lagea", w);
+  EXPECT_EQ(plain->relay(), nullptr);
+  EXPECT_LT(plain->columns().find("relay_active"), 0);
+  ShapingConfig c;
+  c.relay.enabled = true;
+  auto relayed = make("lagea", w, c);
+  ASSERT_NE(relayed->relay(), nullptr);
+  EXPECT_EQ(relayed->update(w.batch(16, 0.3f, *relayed), 0).stats.get("relay_active"), 1.0);
+  EXPECT_NE(make("furl", w)->relay(), nullptr);  // furl relays whatever the switch says
+}
+
+// Rows without feedback all carry E_f(0); L_sym must not see them.
+TEST(Lagea, SymmetricLossIgnoresRowsWithoutFeedback) {
+  World w;
+  auto with_only_feedback = make("lagea", w), with_extra_rows = make("lagea", w);
+  Episode success = w.episode(50, true);
+  for (auto* m : {&with_only_feedback, &with_extra_rows}) (*m)->on_episode_end(success);
+  Batch b = w.batch(24, 0.5f, *with_only_feedback), extra = w.batch(8, 0.5f, *with_extra_rows);
+  Batch both = b;
+  for (auto [field, add] : {std::pair{&both.frame_emb_before, extra.frame_emb_before},
+                            {&both.frame_emb_after, extra.frame_emb_after},
+                            {&both.feedback_emb, torch::zeros_like(extra.feedback_emb)},
+                            {&both.key_weight, extra.key_weight},
+                            {&both.success, extra.success},
+                            {&both.r_task, extra.r_task}}) {
+    *field = torch::cat({*field, add});
+  }
+  both.has_feedback = torch::cat({torch::ones({24}), torch::zeros({8})});
+  double alone = with_only_feedback->update(b, 30000).stats.get("loss_sym");
+  EXPECT_NEAR(with_extra_rows->update(both, 30000).stats.get("loss_sym"), alone, 1e-5);
+}
+
+TEST(Lagea, ReportsTheShapingSignalStatistics) {
+  World w;
+  auto m = make("lagea", w);
+  Stats s = m->update(w.batch(32, 0.3f, *m), 0).stats;
+  for (const auto& [name, value] : named(SignalStats{})) {
+    EXPECT_TRUE(std::isfinite(s.get(name))) << name;
+  }
+  EXPECT_GE(s.get("phi_saturated"), 0.0);
+  EXPECT_LE(s.get("phi_saturated"), 1.0);
+  EXPECT_GT(s.get("cos_goal_std"), 0.0);
 }
 
 TEST(EmbeddingStore, RingBufferKeepsTheNewestRows) {

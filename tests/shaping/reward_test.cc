@@ -153,5 +153,56 @@ TEST(ShapedReward, RowsWithoutFeedbackUseTheGoalTermOnly) {
   EXPECT_NEAR(r.r_tilde[0].item<double>(), r.r_goal[0].item<double>(), 1e-6);
 }
 
+// Four frames at angles 0, 0.1, 1.0, 1.2 rad; z_g at 0, z_y at pi/2, feedback on rows 0 and 1.
+ShapedInputs signal_inputs() {
+  ShapedInputs in;
+  in.z_before = planar({0.0, 0.1, 1.0, 1.2});
+  in.z_after = planar({0.1, 0.1, 1.2, 1.2});
+  in.z_f = planar({0.0, 0.0, 3.0, 3.0});
+  in.z_g = vec({1, 0});
+  in.z_y = vec({0, 1});
+  in.key_weight = torch::ones({4});
+  in.has_feedback = vec({1, 1, 0, 0});
+  in.r_task = vec({-1, -1, -1, 0});
+  return in;
+}
+
+TEST(SignalStats, SpreadsAndSaturationOfTheShapingTerms) {
+  ShapedInputs in = signal_inputs();
+  RewardConfig reward;
+  ShapedReward r = shaped_reward(in, 0.0, reward, RhoConfig{});
+  SignalStats s = signal_stats(in, r, reward);
+  std::vector<double> cos_goal = {std::cos(0.1), std::cos(0.1), std::cos(1.2), std::cos(1.2)};
+  double mean = (cos_goal[0] + cos_goal[2]) / 2, half_gap = (cos_goal[0] - cos_goal[2]) / 2;
+  EXPECT_NEAR(s.cos_goal_mean, mean, 1e-6);
+  EXPECT_NEAR(s.cos_goal_std, half_gap, 1e-6);  // population std of two equal pairs
+  EXPECT_NEAR(s.cos_instr_mean, (std::sin(0.1) + std::sin(1.2)) / 2, 1e-6);
+  EXPECT_NEAR(s.psi_mean, std::cos(0.1), 1e-6);  // feedback rows only
+  EXPECT_NEAR(s.psi_std, 0.0, 1e-6);
+  // phi's arguments are <z, a> / (2 tau) = 10 <z, a>: saturated (|.| >= 2) where |<z, a>| >= 0.2.
+  // Goal term: cos of 0, 0.1, 1.0, 1.2, 0.1, 0.1, 1.2, 1.2 -> all 8; instruction term: sin of the
+  // same -> 0 and 0.1 (x3) are not (sin 0.1 = 0.0998) -> 4 of 8. 12 of 16.
+  EXPECT_NEAR(s.phi_saturated, 12.0 / 16.0, 1e-9);
+  // shaping = reward - r_task: nonzero only on the three failure rows
+  at::Tensor shaping = r.reward - in.r_task;
+  EXPECT_NEAR(s.shaping_mean, shaping.mean().item<double>(), 1e-7);
+  EXPECT_EQ(shaping[3].item<float>(), 0.0f);
+  EXPECT_NEAR(s.r_fb_std, r.r_fb.slice(0, 0, 2).std(false).item<double>(), 1e-7);
+  EXPECT_GE(s.r_goal_saturated, 0.0);
+  reward.absolute = true;
+  EXPECT_TRUE(std::isnan(
+      signal_stats(in, shaped_reward(in, 0.0, reward, RhoConfig{}), reward).r_goal_saturated));
+}
+
+TEST(SignalStats, FeedbackStatisticsAreNotReportedWithoutFeedbackRows) {
+  ShapedInputs in = signal_inputs();
+  in.has_feedback = torch::zeros({4});
+  RewardConfig reward;
+  SignalStats s = signal_stats(in, shaped_reward(in, 0.0, reward, RhoConfig{}), reward);
+  EXPECT_TRUE(std::isnan(s.psi_mean));
+  EXPECT_TRUE(std::isnan(s.r_fb_saturated));
+  EXPECT_FALSE(std::isnan(s.cos_goal_mean));
+}
+
 }  // namespace
 }  // namespace lagea::shaping
