@@ -1,4 +1,6 @@
 // lagea: the command-line entry point. It only parses flags and calls library code.
+// Exit status: 0 done; 2 an error (one line on stderr); 3 interrupted by SIGINT/SIGTERM after
+// writing the checkpoint (`--resume` continues); CLI11's own codes for bad flags.
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -7,6 +9,13 @@
 #include "cli/command.h"
 #include "core/allocator.h"
 #include "core/error.h"
+
+namespace {
+
+constexpr int kExitError = 2;
+constexpr int kExitInterrupted = 3;
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace lagea::cli;
@@ -29,21 +38,22 @@ int main(int argc, char** argv) {
   try {
     nlohmann::json summary = action();
     if (json) std::cout << summary.dump() << std::endl;
+    if (summary.is_object() && summary.value("interrupted", false)) return kExitInterrupted;
   } catch (const lagea::Error& e) {
     std::cerr << "lagea: error: " << e.what() << std::endl;
-    return 2;
+    return kExitError;
   } catch (const std::filesystem::filesystem_error& e) {
     std::cerr << "lagea: error: " << e.what() << std::endl;
-    return 2;
+    return kExitError;
   } catch (const nlohmann::json::exception& e) {
     std::cerr << "lagea: error: malformed JSON: " << e.what() << std::endl;
-    return 2;
+    return kExitError;
   } catch (const std::exception& e) {  // nothing else should get here: say so
     std::cerr << "lagea: internal error (please report it): " << e.what() << std::endl;
-    return 2;
+    return kExitError;
   } catch (...) {
     std::cerr << "lagea: internal error (please report it): unknown exception" << std::endl;
-    return 2;
+    return kExitError;
   }
   return 0;
 }

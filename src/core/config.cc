@@ -5,9 +5,11 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <type_traits>
 
 #include "core/error.h"
 
@@ -31,6 +33,9 @@ template <typename Int>
 Int parse_int(const std::string& key, std::string_view text) {
   Int value{};
   auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec == std::errc::result_out_of_range) {
+    fail("config key '{}': {} is out of range for an integer of this key", key, text);
+  }
   if (ec != std::errc() || ptr != text.data() + text.size()) {
     fail("config key '{}': '{}' is not an integer", key, text);
   }
@@ -47,6 +52,15 @@ double parse_double(const std::string& key, std::string_view text) {
   return value;
 }
 
+// A TOML basic string "...", escaped by the TOML library (quotes, backslashes, control
+// characters); UTF-8 kept as it is.
+std::string toml_string(const std::string& s) {
+  std::ostringstream out;
+  out << toml::toml_formatter{toml::value<std::string>(s),
+                              toml::format_flags::allow_unicode_strings};
+  return out.str();
+}
+
 std::string format_double(double v) {
   std::string s = fmt::format("{}", v);
   if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
@@ -61,6 +75,7 @@ void ConfigFieldCollector::operator()(const char* key, bool& field, const char* 
                      "bool",
                      doc,
                      {},
+                     {},
                      [&field, full](std::string_view v) {
                        std::string s = unquote(trim(v));
                        if (s == "true" || s == "1")
@@ -73,47 +88,47 @@ void ConfigFieldCollector::operator()(const char* key, bool& field, const char* 
                      [&field] { return std::string(field ? "true" : "false"); }});
 }
 
-void ConfigFieldCollector::operator()(const char* key, int& field, const char* doc) {
+template <typename Number>
+void ConfigFieldCollector::number(const char* key, Number& field, const char* doc, Bounds bounds) {
   std::string full = prefix_ + key;
+  constexpr bool integral = std::is_integral_v<Number>;
   fields_.push_back({full,
-                     "int",
+                     integral ? "int" : "float",
                      doc,
+                     bounds,
                      {},
-                     [&field, full](std::string_view v) { field = parse_int<int>(full, trim(v)); },
-                     [&field] { return std::to_string(field); }});
-}
-
-void ConfigFieldCollector::operator()(const char* key, int64_t& field, const char* doc) {
-  std::string full = prefix_ + key;
-  fields_.push_back(
-      {full,
-       "int",
-       doc,
-       {},
-       [&field, full](std::string_view v) { field = parse_int<int64_t>(full, trim(v)); },
-       [&field] { return std::to_string(field); }});
-}
-
-void ConfigFieldCollector::operator()(const char* key, double& field, const char* doc) {
-  std::string full = prefix_ + key;
-  fields_.push_back({full,
-                     "float",
-                     doc,
-                     {},
-                     [&field, full](std::string_view v) { field = parse_double(full, trim(v)); },
-                     [&field] { return format_double(field); }});
-}
-
-void ConfigFieldCollector::operator()(const char* key, float& field, const char* doc) {
-  std::string full = prefix_ + key;
-  fields_.push_back({full,
-                     "float",
-                     doc,
-                     {},
-                     [&field, full](std::string_view v) {
-                       field = static_cast<float>(parse_double(full, trim(v)));
+                     [&field, full, bounds](std::string_view v) {
+                       double value = 0;
+                       if constexpr (integral) {
+                         value = static_cast<double>(parse_int<Number>(full, trim(v)));
+                       } else {
+                         value = parse_double(full, trim(v));
+                       }
+                       if (!bounds.contains(value)) {
+                         fail("config key '{}': {} must be {}", full, trim(v), bounds.text());
+                       }
+                       field = static_cast<Number>(value);
                      },
-                     [&field] { return format_double(field); }});
+                     [&field] {
+                       if constexpr (integral) {
+                         return std::to_string(field);
+                       } else {
+                         return format_double(field);
+                       }
+                     }});
+}
+
+void ConfigFieldCollector::operator()(const char* key, int& field, const char* doc, Bounds b) {
+  number(key, field, doc, b);
+}
+void ConfigFieldCollector::operator()(const char* key, int64_t& field, const char* doc, Bounds b) {
+  number(key, field, doc, b);
+}
+void ConfigFieldCollector::operator()(const char* key, double& field, const char* doc, Bounds b) {
+  number(key, field, doc, b);
+}
+void ConfigFieldCollector::operator()(const char* key, float& field, const char* doc, Bounds b) {
+  number(key, field, doc, b);
 }
 
 void ConfigFieldCollector::operator()(const char* key, std::string& field, const char* doc) {
@@ -122,8 +137,9 @@ void ConfigFieldCollector::operator()(const char* key, std::string& field, const
                      "string",
                      doc,
                      {},
+                     {},
                      [&field](std::string_view v) { field = unquote(trim(v)); },
-                     [&field] { return fmt::format("\"{}\"", field); }});
+                     [&field] { return toml_string(field); }});
 }
 
 void ConfigFieldCollector::choice(const char* key, std::string& field,
@@ -134,7 +150,11 @@ void ConfigFieldCollector::choice(const char* key, std::string& field,
 void ConfigFieldCollector::choice(const char* key, std::string& field,
                                   std::vector<std::string> allowed, const char* doc) {
   std::string full = prefix_ + key;
-  fields_.push_back({full, "string", doc, allowed,
+  fields_.push_back({full,
+                     "string",
+                     doc,
+                     {},
+                     allowed,
                      [&field, full, allowed](std::string_view v) {
                        std::string s = unquote(trim(v));
                        for (const auto& a : allowed) {
@@ -146,7 +166,7 @@ void ConfigFieldCollector::choice(const char* key, std::string& field,
                        fail("config key '{}': '{}' is not one of {}", full, s,
                             fmt::join(allowed, "|"));
                      },
-                     [&field] { return fmt::format("\"{}\"", field); }});
+                     [&field] { return toml_string(field); }});
 }
 
 void ConfigFieldCollector::renamed(const char* key, const char* new_key) {
@@ -155,10 +175,25 @@ void ConfigFieldCollector::renamed(const char* key, const char* new_key) {
                      "renamed",
                      fmt::format("now {}", new_key),
                      {},
+                     {},
                      [full, to = std::string(new_key)](std::string_view) {
                        fail("config key '{}' is now '{}'", full, to);
                      },
                      [] { return std::string(); }});
+}
+
+std::string Bounds::text() const {
+  bool low = std::isfinite(min), high = std::isfinite(max);
+  if (low && high) return fmt::format("in {}{}, {}]", min_open ? "(" : "[", min, max);
+  if (low) return fmt::format("{} {}", min_open ? ">" : ">=", min);
+  if (high) return fmt::format("<= {}", max);
+  return "any";
+}
+
+void check_ranges(std::vector<ConfigField>& fields) {
+  for (auto& f : fields) {
+    if (f.type == "int" || f.type == "float") f.parse(f.format());  // re-setting checks the range
+  }
 }
 
 void apply_override(std::vector<ConfigField>& fields, std::string_view assignment) {
@@ -188,7 +223,7 @@ void apply_table(std::vector<ConfigField>& fields, const toml::table& table,
     }
     std::string value;
     if (auto s = node.value<std::string>(); s && node.is_string()) {
-      value = *s;
+      value = "\"" + *s + "\"";  // quoted, so the override's trim and unquote keep it as it is
     } else if (node.is_boolean()) {
       value = *node.value<bool>() ? "true" : "false";
     } else if (node.is_integer()) {
@@ -221,6 +256,11 @@ void apply_toml_text(std::vector<ConfigField>& fields, std::string_view text,
 }
 
 void apply_toml_file(std::vector<ConfigField>& fields, const std::string& path) {
+  // an ifstream opens a directory and reads nothing: that would be an empty config, silently
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    fail("config file '{}' is a directory (expected a TOML file, e.g. a run's config.toml)", path);
+  }
   std::ifstream in(path);
   if (!in) fail("cannot read config file '{}'", path);
   std::stringstream buffer;
@@ -255,8 +295,10 @@ std::string describe(const std::vector<ConfigField>& fields) {
   std::string out;
   for (const auto& f : fields) {
     if (f.type == "renamed") continue;
-    std::string choices = f.choices.empty() ? "" : fmt::format(" [{}]", fmt::join(f.choices, "|"));
-    out += fmt::format("  {} = {}{}  # {}\n", f.key, f.format(), choices, f.doc);
+    std::string allowed = f.choices.empty() ? "" : fmt::format(" [{}]", fmt::join(f.choices, "|"));
+    if (f.bounds.declared && f.bounds.text() != "any")
+      allowed = fmt::format(" ({})", f.bounds.text());
+    out += fmt::format("  {} = {}{}  # {}\n", f.key, f.format(), allowed, f.doc);
   }
   return out;
 }

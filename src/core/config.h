@@ -7,7 +7,9 @@
 //     template <class V> void visit(V& v) { v("lr", lr, "Adam step size (reference code)"); }
 //   };
 //
-// Supported field types: bool, int, int64_t, double, float, std::string. A string field may be
+// Supported field types: bool, int, int64_t, double, float, std::string. A numeric field names
+// the range it accepts, v("lr", lr, "doc", above(0)), checked whenever the key is set (--set or
+// TOML), so a bad value is refused at configure time naming the key. A string field may be
 // restricted to a set of choices with v.choice(key, field, {"a", "b"}, doc) or a registry's
 // names, v.choice(key, field, names(), doc). A nested component
 // is v.section("sac", sac) and its keys read "sac.lr".
@@ -19,12 +21,15 @@
 #include <string_view>
 #include <vector>
 
+#include "core/bounds.h"
+
 namespace lagea {
 
 struct ConfigField {
   std::string key;                              // dotted path, e.g. "sac.lr"
   std::string type;                             // "bool", "int", "float", "string"
   std::string doc;                              // one-line reason for the default
+  Bounds bounds;                                // numeric fields only
   std::vector<std::string> choices;             // empty: any value of the type
   std::function<void(std::string_view)> parse;  // throws lagea::Error naming key and value
   std::function<std::string()> format;          // current value as TOML literal
@@ -35,10 +40,10 @@ class ConfigFieldCollector {
   explicit ConfigFieldCollector(std::string prefix = "") : prefix_(std::move(prefix)) {}
 
   void operator()(const char* key, bool& field, const char* doc);
-  void operator()(const char* key, int& field, const char* doc);
-  void operator()(const char* key, int64_t& field, const char* doc);
-  void operator()(const char* key, double& field, const char* doc);
-  void operator()(const char* key, float& field, const char* doc);
+  void operator()(const char* key, int& field, const char* doc, Bounds bounds = {});
+  void operator()(const char* key, int64_t& field, const char* doc, Bounds bounds = {});
+  void operator()(const char* key, double& field, const char* doc, Bounds bounds = {});
+  void operator()(const char* key, float& field, const char* doc, Bounds bounds = {});
   void operator()(const char* key, std::string& field, const char* doc);
   void choice(const char* key, std::string& field, std::initializer_list<const char*> choices,
               const char* doc);
@@ -58,6 +63,9 @@ class ConfigFieldCollector {
   std::vector<ConfigField>& fields() { return fields_; }
 
  private:
+  template <typename Number>
+  void number(const char* key, Number& field, const char* doc, Bounds bounds);
+
   std::string prefix_;
   std::vector<ConfigField> fields_;
 };
@@ -71,6 +79,9 @@ std::vector<ConfigField> config_fields(Config& config) {
 
 // Applies "key=value"; unknown keys and unparsable values throw lagea::Error.
 void apply_override(std::vector<ConfigField>& fields, std::string_view assignment);
+// Throws lagea::Error naming the first numeric key whose current value is outside its bounds
+// (values set in code skip the check that --set and TOML get).
+void check_ranges(std::vector<ConfigField>& fields);
 // Applies every value of a TOML file (tables map to dotted sections).
 void apply_toml_file(std::vector<ConfigField>& fields, const std::string& path);
 void apply_toml_text(std::vector<ConfigField>& fields, std::string_view text,

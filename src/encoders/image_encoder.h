@@ -12,6 +12,7 @@
 #include <span>
 #include <string>
 
+#include "core/bounds.h"
 #include "encoders/embeddings.h"
 #include "encoders/preprocess.h"
 #include "render/image.h"
@@ -40,11 +41,12 @@ struct RandConvConfig {
   template <class V>
   void visit(V& v) {
     v.section("preprocess", preprocess);
-    v("layers", layers, "a 4x4/4 patch layer, then 3x3 stride-2 convolutions");
-    v("channels", channels, "channels per layer; 32 keeps 84-px frames near 0.1 ms each");
-    v("pool", pool, "final map averaged to pool x pool cells, keeping coarse layout");
+    v("layers", layers, "a 4x4/4 patch layer, then 3x3 stride-2 convolutions", at_least(1));
+    v("channels", channels, "channels per layer; 32 keeps 84-px frames near 0.1 ms each",
+      at_least(1));
+    v("pool", pool, "final map averaged to pool x pool cells, keeping coarse layout", at_least(1));
     v("centre", centre, "subtract each vector's mean: ReLU features share a positive part");
-    v("seed", seed, "weight seed, fixed so embeddings compare across runs");
+    v("seed", seed, "weight seed, fixed so embeddings compare across runs", any_value());
   }
 };
 
@@ -57,9 +59,10 @@ struct HistogramConfig {
   template <class V>
   void visit(V& v) {
     v.section("preprocess", preprocess);
-    v("grid", grid, "grid x grid cells with their own histograms (coarse layout)");
-    v("colour_bins", colour_bins, "bins per channel of the joint RGB histogram");
-    v("orientation_bins", orientation_bins, "gradient-orientation bins (edges, shapes)");
+    v("grid", grid, "grid x grid cells with their own histograms (coarse layout)", at_least(1));
+    v("colour_bins", colour_bins, "bins per channel of the joint RGB histogram", at_least(1));
+    v("orientation_bins", orientation_bins, "gradient-orientation bins (edges, shapes)",
+      at_least(1));
   }
 };
 
@@ -83,7 +86,7 @@ struct ImageEncoderConfig {
   template <class V>
   void visit(V& v) {
     v("spec", spec, "pixels|randconv|histogram|torchscript:FILE (see docs/encoders.md)");
-    v("batch", batch, "frames per forward pass; bounds activation memory");
+    v("batch", batch, "frames per forward pass; bounds activation memory", at_least(1));
     v.section("pixels", pixels);
     v.section("randconv", randconv);
     v.section("histogram", histogram);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/bounds.h"
 #include "render/image.h"
 
 namespace lagea::encoders {
@@ -18,7 +19,7 @@ struct PreprocessConfig {
   template <class V>
   void visit(V& v) {
     v.choice("crop", crop, {"centre", "none"}, "centre: largest centred square, as CLIP/LIV");
-    v("size", size, "output side in pixels after resizing");
+    v("size", size, "output side in pixels after resizing", within(8, 2048));
     v.choice("normalise", normalise, {"clip", "unit"}, "clip: CLIP mean/std; unit: x/255");
   }
 };

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/bounds.h"
 #include "encoders/image_encoder.h"
 #include "env/environment.h"
 #include "render/image.h"
@@ -24,10 +25,11 @@ struct ProbeConfig {
   template <class V>
   void visit(V& v) {
     v.section("env", env);
-    v("episodes", episodes, "expert and random episodes each; episode i uses seed + i");
+    v("episodes", episodes, "expert and random episodes each; episode i uses seed + i",
+      at_least(1));
     v("camera", camera,
       "camera; empty: the task family's default (Meta-World: corner2, the LaGEA/FuRL camera)");
-    v("size", size, "rendered frame side: the pixel-RL training resolution");
+    v("size", size, "rendered frame side: the pixel-RL training resolution", within(8, 2048));
   }
 };
 

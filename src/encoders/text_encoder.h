@@ -9,6 +9,7 @@
 #include <span>
 #include <string>
 
+#include "core/bounds.h"
 #include "encoders/embeddings.h"
 #include "net/http_client.h"
 
@@ -22,10 +23,12 @@ struct HashTextConfig {
 
   template <class V>
   void visit(V& v) {
-    v("dim", dim, "GPT-2 base's width, so heads are shaped as with the paper's encoder");
-    v("word_ngrams", word_ngrams, "longest word n-gram: bigrams tell word order apart");
-    v("char_ngram", char_ngram, "character n-gram length inside words (0: none)");
-    v("char_weight", char_weight, "weight of character n-grams relative to words");
+    v("dim", dim, "GPT-2 base's width, so heads are shaped as with the paper's encoder",
+      at_least(1));
+    v("word_ngrams", word_ngrams, "longest word n-gram: bigrams tell word order apart",
+      at_least(1));
+    v("char_ngram", char_ngram, "character n-gram length inside words (0: none)", at_least(0));
+    v("char_weight", char_weight, "weight of character n-grams relative to words", at_least(0));
   }
 };
 
@@ -35,7 +38,7 @@ struct OpenAiEmbeddingsConfig {
 
   template <class V>
   void visit(V& v) {
-    v("batch", batch, "inputs per request: servers cap batch size");
+    v("batch", batch, "inputs per request: servers cap batch size", at_least(1));
     v.section("http", http);
   }
 };

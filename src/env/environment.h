@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "core/bounds.h"
 #include "render/image.h"
 #include "sim/physics.h"
 #include "tasks/family.h"
@@ -36,7 +37,7 @@ struct EnvConfig {
     v("task", task, "task name, with or without -v2 and a -goal-hidden/-goal-observable suffix");
     v.choice("variant", variant, {"fixed", "random"},
              "fixed: configuration sampled once per run, goal hidden; random: resampled per reset");
-    v("seed", seed, "run seed; the fixed variant's configuration is drawn from it");
+    v("seed", seed, "run seed; the fixed variant's configuration is drawn from it", at_least(0));
     v("assets", assets,
       "empty for our scenes, else the family's upstream asset directory (Meta-World: sawyer_xyz/ "
       "inside)");

@@ -9,19 +9,6 @@
 
 namespace lagea::experiments {
 
-void DeliveryConfig::validate() const {
-  if (lag < 0) fail("config key 'delivery.lag': {} must be >= 0", lag);
-  if (!(warn_failure_rate >= 0 && warn_failure_rate <= 1)) {
-    fail("config key 'delivery.warn_failure_rate': {} must be in [0, 1]", warn_failure_rate);
-  }
-  if (!(drain_timeout_s >= 0)) {
-    fail("config key 'delivery.drain_timeout_s': {} must be >= 0", drain_timeout_s);
-  }
-  if (vlm_frame_size < 1) {
-    fail("config key 'delivery.vlm_frame_size': {} must be at least 1", vlm_frame_size);
-  }
-}
-
 FeedbackChannel::FeedbackChannel(const FeedbackChannelOptions& o, const TrainEnv& env,
                                  shaping::Method& method, encoders::EmbeddingCache& texts,
                                  std::string instruction)

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "core/bounds.h"
 #include "encoders/embedding_cache.h"
 #include "experiments/train_env.h"
 #include "feedback/async_feedback.h"
@@ -35,19 +36,20 @@ struct DeliveryConfig {
   void visit(V& v) {
     v("lag", lag,
       "an episode's reflection enters its rows when the episode this many later ends (waiting "
-      "for a late VLM): a fixed point keeps runs reproducible; 1 leaves the VLM an episode");
+      "for a late VLM): a fixed point keeps runs reproducible; 1 leaves the VLM an episode",
+      at_least(0));
     v("wait", wait,
       "true: a reflection not ready when its rows are due is waited for (drain_timeout_s): "
       "reproducible under any latency; false: it is dropped for those rows (counted fb_late) "
       "and the loop goes on: bounded cost, numbers depend on the server's speed");
     v("drain_timeout_s", drain_timeout_s,
-      "longest wait for a reflection, before a checkpoint or when its rows are due");
-    v("vlm_frame_size", vlm_frame_size, "side of frames sent to a VLM backend (reference: 256)");
+      "longest wait for a reflection, before a checkpoint or when its rows are due", at_least(0));
+    v("vlm_frame_size", vlm_frame_size, "side of frames sent to a VLM backend (reference: 256)",
+      within(8, 4096));
     v("warn_failure_rate", warn_failure_rate,
-      "warn once on stderr when this share of the episodes due (after 10) got no feedback");
+      "warn once on stderr when this share of the episodes due (after 10) got no feedback",
+      within(0, 1));
   }
-  // Throws lagea::Error naming the key of a value out of range.
-  void validate() const;
 };
 
 // A finished episode's place in the replay buffer.

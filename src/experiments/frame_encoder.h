@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/bounds.h"
 #include "encoders/embeddings.h"
 #include "encoders/image_encoder.h"
 #include "experiments/train_env.h"
@@ -26,7 +27,8 @@ struct FrameConfig {
     v("camera", camera,
       "training camera of frames and goal image; empty = the task family's default (Meta-World: "
       "corner2, the reference's)");
-    v("size", size, "rendered frame side in px; 64 is cheap and >= the default encoder's input");
+    v("size", size, "rendered frame side in px; 64 is cheap and >= the default encoder's input",
+      within(8, 2048));
   }
 };
 

@@ -1,5 +1,7 @@
 #include "experiments/run_config.h"
 
+#include <thread>
+
 #include "core/config.h"
 #include "core/error.h"
 #include "tasks/registry.h"
@@ -16,23 +18,21 @@ void configure(RunConfig& config, const std::string& file, const std::vector<std
 }
 
 void validate(const RunConfig& c) {
-  auto positive = [](const char* key, int64_t v) {
-    if (v < 1) fail("config key '{}': {} must be at least 1", key, v);
+  RunConfig copy = c;  // each key's own range (core/bounds.h), also for configs built in code
+  auto fields = config_fields(copy);
+  check_ranges(fields);
+  auto ordered = [](const char* low_key, double low, const char* high_key, double high) {
+    if (low > high) fail("config key '{}': {} exceeds '{}' = {}", low_key, low, high_key, high);
   };
-  positive("train.steps", c.train.steps);
-  positive("train.updates_per_step", c.train.updates_per_step);
-  positive("train.threads", c.train.threads);
-  positive("train.checkpoint_every", c.train.checkpoint_every);
-  positive("eval.every", c.eval.every);
-  positive("eval.episodes_random", c.eval.episodes_random);
-  positive("eval.episodes_fixed", c.eval.episodes_fixed);
-  positive("replay.capacity", c.replay.capacity);
-  positive("sac.hidden", c.sac.hidden);
-  positive("sac.batch_size", c.sac.batch_size);
-  positive("frames.size", c.frames.size);
-  if (c.train.warmup < 0) fail("config key 'train.warmup': {} must be >= 0", c.train.warmup);
-  if (c.env.seed < 0) fail("config key 'env.seed': {} must be >= 0", c.env.seed);
-  c.delivery.validate();
+  ordered("shaping.reward.alpha_min", c.shaping.reward.alpha_min, "shaping.reward.alpha_max",
+          c.shaping.reward.alpha_max);
+  ordered("shaping.rho.min", c.shaping.rho.min, "shaping.rho.max", c.shaping.rho.max);
+  if (unsigned cores = std::thread::hardware_concurrency(); cores > 0 && c.train.threads > cores) {
+    fail(
+        "config key 'train.threads': {} exceeds this machine's {} cores (more threads than cores "
+        "only slow libtorch down)",
+        c.train.threads, cores);
+  }
   tasks::resolve_task_name(c.env.task);  // an unknown task fails here, naming the known ones
   // one source of the task reward: the shaping methods define theirs from the success flag
   if (c.env.reward == "dense" && c.train.method != "sac") {

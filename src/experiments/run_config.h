@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/bounds.h"
 #include "encoders/image_encoder.h"
 #include "encoders/text_encoder.h"
 #include "env/environment.h"
@@ -34,18 +35,21 @@ struct TrainConfig {
   void visit(V& v) {
     v.choice("method", method, shaping::method_names(),
              "reward method (`lagea train --help` describes each); sac = sparse task reward only");
-    v("steps", steps, "env steps in total (paper: 1M)");
-    v("warmup", warmup, "uniform random actions before the first update (reference: 10k)");
+    v("steps", steps, "env steps in total (paper: 1M)", within(1, 1e10));
+    v("warmup", warmup, "uniform random actions before the first update (reference: 10k)",
+      at_least(0));
     v("updates_per_step", updates_per_step,
-      "gradient updates per env step after warm-up (reference)");
-    v("threads", threads, "libtorch threads; 1 leaves the other core to the simulator");
+      "gradient updates per env step after warm-up (reference)", within(1, 1000));
+    v("threads", threads, "libtorch threads; 1 leaves the other core to the simulator",
+      within(1, 256));
     v("overlap_plain", overlap_plain,
       "relay RL: update the plain agent on a second thread while the main agent updates (the "
       "same numbers, on the core the simulator leaves idle during updates)");
     v("overlap_heads", overlap_heads,
       "train the method's projection heads on a second thread while SAC updates: the same "
       "numbers, on the core the simulator leaves idle during updates");
-    v("checkpoint_every", checkpoint_every, "env steps between checkpoints, plus one at the end");
+    v("checkpoint_every", checkpoint_every, "env steps between checkpoints, plus one at the end",
+      at_least(1));
   }
 };
 
@@ -56,11 +60,11 @@ struct EvalConfig {
 
   template <class V>
   void visit(V& v) {
-    v("every", every, "env steps between evaluations (reference: 10k)");
+    v("every", every, "env steps between evaluations (reference: 10k)", at_least(1));
     v("episodes_random", episodes_random,
-      "episodes per evaluation on random-goal tasks (reference)");
+      "episodes per evaluation on random-goal tasks (reference)", at_least(1));
     v("episodes_fixed", episodes_fixed,
-      "episodes per evaluation on fixed-goal tasks (deterministic)");
+      "episodes per evaluation on fixed-goal tasks (deterministic)", at_least(1));
   }
 };
 

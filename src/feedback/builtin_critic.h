@@ -7,6 +7,7 @@
 
 #include <cstdint>
 
+#include "core/bounds.h"
 #include "feedback/episode_record.h"
 #include "feedback/reflection.h"
 
@@ -23,13 +24,18 @@ struct CriticConfig {
 
   template <typename V>
   void visit(V& v) {
-    v("near_m", near_m, "the hand is at the object within this tcp-object distance (m)");
-    v("closed_opening", closed_opening, "finger opening below this counts as closed (1 = open)");
-    v("moved_m", moved_m, "object displacement that counts as moved (m)");
-    v("on_course_m", on_course_m, "max goal distance from the object's line of motion (m)");
-    v("approach_window", approach_window, "steps before closing that define the approach");
-    v("side_approach_deg", side_approach_deg, "approach angle off vertical that counts as side");
-    v("noise", noise, "probability of a wrong code / wrong frames (emulates a small VLM)");
+    v("near_m", near_m, "the hand is at the object within this tcp-object distance (m)", above(0));
+    v("closed_opening", closed_opening, "finger opening below this counts as closed (1 = open)",
+      within(0, 1));
+    v("moved_m", moved_m, "object displacement that counts as moved (m)", above(0));
+    v("on_course_m", on_course_m, "max goal distance from the object's line of motion (m)",
+      above(0));
+    v("approach_window", approach_window, "steps before closing that define the approach",
+      at_least(1));
+    v("side_approach_deg", side_approach_deg, "approach angle off vertical that counts as side",
+      within(0, 180));
+    v("noise", noise, "probability of a wrong code / wrong frames (emulates a small VLM)",
+      within(0, 1));
   }
 };
 

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "core/bounds.h"
 #include "feedback/builtin_critic.h"
 #include "net/http_client.h"
 
@@ -34,24 +35,31 @@ struct FeedbackConfig {
     v("model", model, "model name sent to the server (the paper's VLM)");
     v.choice("mode", mode, {"structured", "freeform"},
              "structured JSON reflection, or free text (ablation Feedback Quality)");
-    v("num_frames", num_frames, "frames sent, uniform over the episode (reference: 64)");
-    v("history", history, "K reflections per task summarised in the prompt (paper: 10)");
-    v("max_attempts", max_attempts, "VLM calls per episode on schema violations (reference: 10)");
+    v("num_frames", num_frames, "frames sent, uniform over the episode (reference: 64)",
+      at_least(1));
+    v("history", history, "K reflections per task summarised in the prompt (paper: 10)",
+      at_least(0));
+    v("max_attempts", max_attempts, "VLM calls per episode on schema violations (reference: 10)",
+      at_least(1));
     v("budget_s", budget_s,
       "time budget of one reflection over all its attempts: none starts after this many seconds "
-      "(worst case: this plus one request's timeout), then the episode has no feedback");
+      "(worst case: this plus one request's timeout), then the episode has no feedback",
+      above(0));
     v.choice("on_contradiction", on_contradiction, {"repair", "retry"},
              "an answer whose outcome contradicts the observed one: repair = take the observed "
              "outcome, keep the rest (counted; one call instead of up to max_attempts, so the "
              "most valid feedback per second), retry = reject it and ask again");
-    v("temperature", temperature, "sampling temperature (reference: 0.5)");
-    v("max_tokens", max_tokens, "generation limit (reference: 2048)");
+    v("temperature", temperature, "sampling temperature (reference: 0.5)", within(0, 2));
+    v("max_tokens", max_tokens, "generation limit (reference: 2048)", at_least(1));
     v("json_schema", json_schema, "send response_format json_schema (constrained decoding)");
     v("retry_with_errors", retry_with_errors, "tell the model its violations when retrying");
-    v("concurrency", concurrency, "worker threads making VLM calls");
-    v("queue_capacity", queue_capacity, "episodes waiting for feedback before submit waits");
-    v("submit_timeout_s", submit_timeout_s, "wait for queue room, then drop the episode (counted)");
-    v("worker_nice", worker_nice, "nice level of worker threads: feedback yields to training");
+    v("concurrency", concurrency, "worker threads making VLM calls", within(1, 64));
+    v("queue_capacity", queue_capacity, "episodes waiting for feedback before submit waits",
+      at_least(1));
+    v("submit_timeout_s", submit_timeout_s, "wait for queue room, then drop the episode (counted)",
+      at_least(0));
+    v("worker_nice", worker_nice, "nice level of worker threads: feedback yields to training",
+      within(0, 19));
     v.section("critic", critic);
     v.section("http", http);
   }

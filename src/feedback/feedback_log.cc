@@ -21,7 +21,10 @@ FeedbackLog::FeedbackLog(const std::string& path) : path_(path), out_(path, std:
 }
 
 void FeedbackLog::write(const Delivery& delivery) {
-  std::string line = delivery_json(delivery).dump();
+  // text from servers is sanitised where it enters; `replace` keeps a line written whatever slips
+  // by
+  std::string line = delivery_json(delivery).dump(-1, ' ', false,
+                                                  nlohmann::ordered_json::error_handler_t::replace);
   std::lock_guard lock(mutex_);
   out_ << line << '\n';
   out_.flush();

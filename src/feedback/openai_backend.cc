@@ -81,6 +81,7 @@ class OpenAiBackend final : public Backend {
       }
       std::vector<Violation> violations;
       auto text = reply_text(http.body);
+      if (text) *text = client_.redacted(std::move(*text));
       if (!text) {
         violations.push_back({ViolationKind::not_object, "",
                               "server reply has no choices[0].message.content string"});

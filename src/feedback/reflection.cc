@@ -310,6 +310,26 @@ std::string_view unfence(std::string_view s) {
   return s;
 }
 
+// The parsed text, or a discarded value with `error` set.
+nlohmann::json parse_json(std::string_view text, std::string& error) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    error = e.what();
+    return nlohmann::json(nlohmann::json::value_t::discarded);
+  }
+}
+
+// The inside of the first ``` fenced block of a reply with prose around it (servers that do not
+// enforce the schema answer "Here is the reflection: ```json {...} ``` Hope this helps").
+std::optional<std::string_view> fenced_block(std::string_view s) {
+  size_t open = s.find("```");
+  if (open == std::string_view::npos) return std::nullopt;
+  size_t close = s.find("```", open + 3);
+  if (close == std::string_view::npos) return std::nullopt;
+  return unfence(s.substr(open, close + 3 - open));
+}
+
 }  // namespace
 
 const char* to_string(ViolationKind kind) {
@@ -363,13 +383,17 @@ std::vector<Violation> validate(const nlohmann::json& json, const SchemaLimits& 
 ParseResult parse_reflection(std::string_view text, const SchemaLimits& limits,
                              bool repair_outcome) {
   ParseResult result;
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(unfence(text));
-  } catch (const nlohmann::json::exception& e) {
-    result.violations.push_back(
-        {ViolationKind::not_json, "", fmt::format("reply is not JSON ({})", e.what())});
-    return result;
+  std::string error;
+  nlohmann::json j = parse_json(unfence(text), error);
+  if (j.is_discarded()) {
+    auto block = fenced_block(text);
+    if (block) j = parse_json(*block, error);
+    if (j.is_discarded()) {
+      result.violations.push_back(
+          {ViolationKind::not_json, "", fmt::format("reply is not JSON ({})", error)});
+      return result;
+    }
+    result.repaired = true;  // the prose around the block was dropped
   }
   if (repair_outcome && !limits.observed_outcome.empty() && j.is_object() &&
       j.contains("outcome") && j["outcome"].is_string()) {

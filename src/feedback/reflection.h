@@ -81,9 +81,10 @@ std::vector<Violation> validate(const nlohmann::json& json, const SchemaLimits& 
 struct ParseResult {
   std::optional<Reflection> reflection;  // set iff violations is empty
   std::vector<Violation> violations;
-  bool repaired = false;  // the outcome was replaced by the observed one
+  bool repaired = false;  // prose around a fenced block dropped, or the outcome replaced
 };
-// Parses model output (a JSON object, optionally inside a ``` fence) and validates it. With
+// Parses model output (a JSON object, optionally inside a ``` fence, or a fenced block with prose
+// around it: repaired) and validates it. With
 // `repair_outcome`, an outcome of success|failure that contradicts limits.observed_outcome is
 // replaced by it before validation (the rest must then hold for the observed outcome).
 ParseResult parse_reflection(std::string_view text, const SchemaLimits& limits,

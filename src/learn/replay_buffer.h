@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/bounds.h"
 #include "core/rng.h"
 #include "learn/archive.h"
 
@@ -20,7 +21,8 @@ struct ReplayConfig {
 
   template <class V>
   void visit(V& v) {
-    v("capacity", capacity, "transitions kept before the oldest is overwritten (reference code)");
+    v("capacity", capacity, "transitions kept before the oldest is overwritten (reference code)",
+      at_least(1));
   }
 };
 

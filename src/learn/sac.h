@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/bounds.h"
 #include "learn/archive.h"
 #include "learn/replay_buffer.h"
 
@@ -32,18 +33,19 @@ struct SacConfig {
 
   template <class V>
   void visit(V& v) {
-    v("hidden", hidden, "width of both hidden layers, actor and critics (reference)");
-    v("actor_lr", actor_lr, "Adam step size of the actor (reference)");
-    v("critic_lr", critic_lr, "Adam step size of the twin critics (reference)");
-    v("alpha_lr", alpha_lr, "Adam step size of log alpha (reference)");
-    v("gamma", gamma, "discount (reference)");
-    v("tau", tau, "Polyak rate of the target critics, every update (reference)");
-    v("init_log_alpha", init_log_alpha, "initial log temperature, alpha = 1 (reference)");
+    v("hidden", hidden, "width of both hidden layers, actor and critics (reference)", at_least(1));
+    v("actor_lr", actor_lr, "Adam step size of the actor (reference)", above(0));
+    v("critic_lr", critic_lr, "Adam step size of the twin critics (reference)", above(0));
+    v("alpha_lr", alpha_lr, "Adam step size of log alpha (reference)", above(0));
+    v("gamma", gamma, "discount (reference)", within(0, 1));
+    v("tau", tau, "Polyak rate of the target critics, every update (reference)", within(0, 1));
+    v("init_log_alpha", init_log_alpha, "initial log temperature, alpha = 1 (reference)",
+      any_value());
     v("target_entropy_scale", target_entropy_scale,
-      "target entropy = -scale * |A|, -2 for 4-D actions (reference)");
+      "target entropy = -scale * |A|, -2 for 4-D actions (reference)", any_value());
     v("min_std", min_std,
-      "std = softplus(.) + min_std keeps the policy Gaussian proper (reference)");
-    v("batch_size", batch_size, "transitions per update (reference)");
+      "std = softplus(.) + min_std keeps the policy Gaussian proper (reference)", above(0));
+    v("batch_size", batch_size, "transitions per update (reference)", at_least(1));
   }
 };
 

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "core/error.h"
+#include "net/server_text.h"
 
 namespace lagea::net {
 namespace {
@@ -94,15 +95,23 @@ HttpJsonClient::HttpJsonClient(const std::string& base_url, HttpConfig config)
     if (key == nullptr || *key == '\0') {
       fail("environment variable '{}' (http api_key_env) is not set", config_.api_key_env);
     }
+    api_key_ = key;
     auth_header_ = std::string("Bearer ") + key;
   }
 }
 
 namespace {
 
-// One request/response exchange; fills `out` except attempts and latency.
+// The start of an error body, as it may be printed and stored.
+constexpr size_t kErrorExcerptBytes = 200;
+
+// One request/response exchange; fills `out` except attempts and latency. `key` is redacted
+// from the server's text.
 AttemptResult attempt(httplib::Client& client, const httplib::Request& base, int64_t limit,
-                      HttpResponse& out) {
+                      const std::string& key, HttpResponse& out) {
+  auto excerpt = [&](const std::string& body) {
+    return printable(redact(body, key), kErrorExcerptBytes);
+  };
   std::string body;
   bool too_large = false;
   httplib::Request req = base;
@@ -130,14 +139,14 @@ AttemptResult attempt(httplib::Client& client, const httplib::Request& base, int
   }
   if (res->status < 200 || res->status >= 300) {
     out.failure = HttpFailure::status;
-    out.error = fmt::format("HTTP {}: {}", res->status, body.substr(0, 200));
+    out.error = fmt::format("HTTP {}: {}", res->status, excerpt(body));
     return {.retry = retryable_status(res->status), .retry_after = retry_after_s(*res)};
   }
   try {
     out.body = nlohmann::json::parse(body);
   } catch (const nlohmann::json::exception&) {
     out.failure = HttpFailure::bad_json;
-    out.error = fmt::format("HTTP {} body is not JSON: {}", res->status, body.substr(0, 200));
+    out.error = fmt::format("HTTP {} body is not JSON: {}", res->status, excerpt(body));
     return {};
   }
   out.failure = HttpFailure::none;
@@ -175,7 +184,7 @@ HttpResponse HttpJsonClient::post_text(const std::string& path, std::string body
   HttpResponse out;
   double wait = config_.backoff_initial_s;
   for (out.attempts = 1;; ++out.attempts) {
-    AttemptResult r = attempt(client, req, config_.max_response_bytes, out);
+    AttemptResult r = attempt(client, req, config_.max_response_bytes, api_key_, out);
     if (out.ok() || !r.retry || out.attempts >= config_.max_attempts) break;
     double pause = std::min(r.retry_after >= 0 ? r.retry_after : wait, config_.backoff_max_s);
     std::this_thread::sleep_for(std::chrono::duration<double>(pause));
@@ -187,6 +196,10 @@ HttpResponse HttpJsonClient::post_text(const std::string& path, std::string body
   }
   out.latency_s = seconds_since(start);
   return out;
+}
+
+std::string HttpJsonClient::redacted(std::string text) const {
+  return redact(std::move(text), api_key_);
 }
 
 nlohmann::json HttpJsonClient::post_json_or_fail(const std::string& path,

@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "core/bounds.h"
+
 namespace lagea::net {
 
 struct HttpConfig {
@@ -22,13 +24,16 @@ struct HttpConfig {
 
   template <typename V>
   void visit(V& v) {
-    v("connect_timeout_s", connect_timeout_s, "loopback/LAN servers accept in milliseconds");
-    v("read_timeout_s", read_timeout_s, "a 3B VLM can need a minute for 2,048 tokens");
-    v("max_attempts", max_attempts, "transport attempts on 429/5xx/connection errors");
-    v("backoff_initial_s", backoff_initial_s, "first wait after a retryable failure");
-    v("backoff_multiplier", backoff_multiplier, "exponential backoff factor");
-    v("backoff_max_s", backoff_max_s, "cap per wait, also caps a server's Retry-After");
-    v("max_response_bytes", max_response_bytes, "a reply is kB; stops a runaway body early");
+    v("connect_timeout_s", connect_timeout_s, "loopback/LAN servers accept in milliseconds",
+      above(0));
+    v("read_timeout_s", read_timeout_s, "a 3B VLM can need a minute for 2,048 tokens", above(0));
+    v("max_attempts", max_attempts, "transport attempts on 429/5xx/connection errors", at_least(1));
+    v("backoff_initial_s", backoff_initial_s, "first wait after a retryable failure", at_least(0));
+    v("backoff_multiplier", backoff_multiplier, "exponential backoff factor", at_least(1));
+    v("backoff_max_s", backoff_max_s, "cap per wait, also caps a server's Retry-After",
+      at_least(0));
+    v("max_response_bytes", max_response_bytes, "a reply is kB; stops a runaway body early",
+      at_least(1));
     v("api_key_env", api_key_env, "env var holding the API key (the key itself is never stored)");
   }
 };
@@ -70,6 +75,10 @@ class HttpJsonClient {
   // Same, but throws lagea::Error with the response's error line unless ok().
   nlohmann::json post_json_or_fail(const std::string& path, const nlohmann::json& body) const;
 
+  // A reply's text (already valid UTF-8: the JSON parser checks) with the API key redacted, as
+  // it may be printed or stored. Error texts in HttpResponse are redacted already.
+  std::string redacted(std::string text) const;
+
   const std::string& base_url() const { return base_url_; }
   const HttpConfig& config() const { return config_; }
 
@@ -81,6 +90,7 @@ class HttpJsonClient {
   std::string path_prefix_;  // "" or "/prefix"
   HttpConfig config_;
   std::string auth_header_;  // "Bearer <key>" or empty; only ever put on the wire
+  std::string api_key_;      // redacted from server text
 };
 
 }  // namespace lagea::net

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string>
 
+#include "core/bounds.h"
+
 namespace lagea::shaping {
 
 // Key frames and per-step weights (paper "Key Frame Generation").
@@ -24,12 +26,13 @@ struct KeyFrameConfig {
              "saliency: paper; uniform: all weights 1; random/even: ablations; vlm: VLM's indices");
     v.choice("space", space, {"raw", "projected"},
              "raw: cos of encoder embeddings (paper eq.); projected: E_i space (Algorithm 1)");
-    v("max_frames", max_frames, "M, key frames per episode (reference)");
-    v("half_window", half_window, "h, triangular kernel half-width in steps (reference)");
-    v("floor", floor, "beta, weight floor away from key frames (reference)");
-    v("w_s", w_s, "omega_s, proximity term of the saliency (reference)");
-    v("w_v", w_v, "omega_v, velocity term of the saliency (reference)");
-    v("w_a", w_a, "omega_a, acceleration term of the saliency (reference)");
+    v("max_frames", max_frames, "M, key frames per episode (reference)", at_least(1));
+    v("half_window", half_window, "h, triangular kernel half-width in steps (reference)",
+      at_least(0));
+    v("floor", floor, "beta, weight floor away from key frames (reference)", within(0, 1));
+    v("w_s", w_s, "omega_s, proximity term of the saliency (reference)", at_least(0));
+    v("w_v", w_v, "omega_v, velocity term of the saliency (reference)", at_least(0));
+    v("w_a", w_a, "omega_a, acceleration term of the saliency (reference)", at_least(0));
   }
 };
 
@@ -43,11 +46,12 @@ struct HeadConfig {
 
   template <class V>
   void visit(V& v) {
-    v("hidden", hidden, "hidden width of each projection MLP (reference)");
-    v("out", out, "dimension of the shared unit-norm space (reference)");
-    v("lr", lr, "Adam step size of the heads (reference)");
+    v("hidden", hidden, "hidden width of each projection MLP (reference)", at_least(1));
+    v("out", out, "dimension of the shared unit-norm space (reference)", at_least(1));
+    v("lr", lr, "Adam step size of the heads (reference)", above(0));
     v("train", train, "false = ablation 'no feedback alignment': frozen random heads");
-    v("every", every, "train heads every k-th update: 1 = paper; more trades alignment for speed");
+    v("every", every, "train heads every k-th update: 1 = paper; more trades alignment for speed",
+      at_least(1));
   }
 };
 
@@ -66,16 +70,16 @@ struct AlignConfig {
 
   template <class V>
   void visit(V& v) {
-    v("tau_bce", tau_bce, "BCE logit temperature (reference)");
-    v("tau_nce", tau_nce, "InfoNCE temperature (reference)");
-    v("lambda_bce", lambda_bce, "weight of L_bce (reference)");
-    v("lambda_nce", lambda_nce, "weight of L_nce (reference)");
-    v("u_clip", u_clip, "upper clip of the per-row weights u_t (reference)");
-    v("sym_start_step", sym_start_step, "env step from which L_sym runs (reference)");
-    v("tau_sym", tau_sym, "temperature of L_sym (reference)");
-    v("label_smoothing", label_smoothing, "label smoothing of L_sym (reference)");
-    v("lambda_align", lambda_align, "weight of the alignment regulariser (reference)");
-    v("lambda_uni", lambda_uni, "weight of the uniformity regulariser (reference)");
+    v("tau_bce", tau_bce, "BCE logit temperature (reference)", above(0));
+    v("tau_nce", tau_nce, "InfoNCE temperature (reference)", above(0));
+    v("lambda_bce", lambda_bce, "weight of L_bce (reference)", at_least(0));
+    v("lambda_nce", lambda_nce, "weight of L_nce (reference)", at_least(0));
+    v("u_clip", u_clip, "upper clip of the per-row weights u_t (reference)", above(0));
+    v("sym_start_step", sym_start_step, "env step from which L_sym runs (reference)", at_least(0));
+    v("tau_sym", tau_sym, "temperature of L_sym (reference)", above(0));
+    v("label_smoothing", label_smoothing, "label smoothing of L_sym (reference)", within(0, 1));
+    v("lambda_align", lambda_align, "weight of the alignment regulariser (reference)", at_least(0));
+    v("lambda_uni", lambda_uni, "weight of the uniformity regulariser (reference)", at_least(0));
   }
 };
 
@@ -91,11 +95,13 @@ struct RankingConfig {
   template <class V>
   void visit(V& v) {
     v("enabled", enabled, "lagea also trains E_i/E_t with FuRL's ranking (reference)");
-    v("margin", margin, "ranking margin on cos(z_t, z_y) (FuRL)");
-    v("goal_margin", goal_margin, "raw goal-distance gap that orders a pre-success pair (FuRL)");
-    v("lag", lag, "steps between a positive and its lagged positive (FuRL)");
-    v("store_capacity", store_capacity, "positive and negative store size each (FuRL)");
-    v("sample", sample, "store samples per update, the SAC batch size (FuRL)");
+    v("margin", margin, "ranking margin on cos(z_t, z_y) (FuRL)", at_least(0));
+    v("goal_margin", goal_margin, "raw goal-distance gap that orders a pre-success pair (FuRL)",
+      at_least(0));
+    v("lag", lag, "steps between a positive and its lagged positive (FuRL)", at_least(1));
+    v("store_capacity", store_capacity, "positive and negative store size each (FuRL)",
+      at_least(1));
+    v("sample", sample, "store samples per update, the SAC batch size (FuRL)", at_least(1));
   }
 };
 
@@ -112,12 +118,13 @@ struct RewardConfig {
 
   template <class V>
   void visit(V& v) {
-    v("tau_goal", tau_goal, "slope of the goal potential and its delta (reference)");
-    v("tau_f", tau_f, "slope of the feedback delta (reference)");
-    v("gamma", gamma, "shaping discount, the SAC discount (reference)");
-    v("alpha_base", alpha_base, "feedback share per unit of instruction agreement (reference)");
-    v("alpha_min", alpha_min, "lower clip of alpha (reference)");
-    v("alpha_max", alpha_max, "upper clip of alpha (reference)");
+    v("tau_goal", tau_goal, "slope of the goal potential and its delta (reference)", above(0));
+    v("tau_f", tau_f, "slope of the feedback delta (reference)", above(0));
+    v("gamma", gamma, "shaping discount, the SAC discount (reference)", within(0, 1));
+    v("alpha_base", alpha_base, "feedback share per unit of instruction agreement (reference)",
+      at_least(0));
+    v("alpha_min", alpha_min, "lower clip of alpha (reference)", within(0, 1));
+    v("alpha_max", alpha_max, "upper clip of alpha (reference)", within(0, 1));
     v("absolute", absolute, "ablation: absolute similarities instead of temporal deltas");
     v("drop", drop, "ablation: drop goal/feedback terms and gating, keep the rho schedule");
   }
@@ -136,14 +143,14 @@ struct RhoConfig {
 
   template <class V>
   void visit(V& v) {
-    v("min", min, "rho at full progress (reference)");
-    v("max", max, "rho at zero progress (reference)");
-    v("ema_rate", ema_rate, "success EMA rate per episode (reference)");
+    v("min", min, "rho at full progress (reference)", at_least(0));
+    v("max", max, "rho at zero progress (reference)", at_least(0));
+    v("ema_rate", ema_rate, "success EMA rate per episode (reference)", within(0, 1));
     v("adaptive", adaptive, "false = ablation 'keep all, drop adaptive rho'");
-    v("fixed", fixed, "rho of the fixed-rho ablation: about the middle of [min, max]");
+    v("fixed", fixed, "rho of the fixed-rho ablation: about the middle of [min, max]", at_least(0));
     v("reference_scaling", reference_scaling, "scale by base and clip to +-clip (reference)");
-    v("base", base, "reference's base rho multiplying the schedule");
-    v("clip", clip, "reference's bound on |m rho r~|");
+    v("base", base, "reference's base rho multiplying the schedule", at_least(0));
+    v("clip", clip, "reference's bound on |m rho r~|", at_least(0));
   }
 };
 
@@ -159,9 +166,9 @@ struct RelayConfig {
     v("enabled", enabled,
       "lagea also runs relay RL (reference code; Algorithm 1 has none); relay, furl* always do");
     v("freqs", freqs, "comma-separated relay_freq choices drawn per episode (FuRL)");
-    v("noise_std", noise_std, "std of the plain agent's action noise (FuRL)");
+    v("noise_std", noise_std, "std of the plain agent's action noise (FuRL)", at_least(0));
     v("stop_after_positive", stop_after_positive,
-      "positive-path frames after which relay stops (FuRL)");
+      "positive-path frames after which relay stops (FuRL)", at_least(0));
   }
 };
 
@@ -177,7 +184,8 @@ struct ShapingConfig {
 
   template <class V>
   void visit(V& v) {
-    v("vlm_scale", vlm_scale, "weight of the VLM cosine in the liv/relay/furl rewards (FuRL)");
+    v("vlm_scale", vlm_scale, "weight of the VLM cosine in the liv/relay/furl rewards (FuRL)",
+      at_least(0));
     v.section("key_frames", key_frames);
     v.section("heads", heads);
     v.section("align", align);

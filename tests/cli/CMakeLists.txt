@@ -3,3 +3,7 @@
 add_test(NAME cli.FilesystemErrorIsOneLineAndExitCodeTwo
          COMMAND sh -c "$<TARGET_FILE:lagea> train --task reach --steps 10 --run-dir /proc/lagea_denied 2>\"$0\"; rc=$?; cat \"$0\"; test $rc -eq 2 && test $(wc -l < \"$0\") -eq 1 && grep -q '^lagea: error: ' \"$0\""
          ${CMAKE_CURRENT_BINARY_DIR}/filesystem_error.txt)
+
+add_test(NAME cli.StopSignalsCheckpointAndExitThree
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/stop_signal_test.sh $<TARGET_FILE:lagea>
+                 ${CMAKE_BINARY_DIR}/test-tmp/stop_signal_test)

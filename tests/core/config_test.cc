@@ -13,13 +13,14 @@ struct InnerConfig {
   int64_t batch = 256;
   template <class V>
   void visit(V& v) {
-    v("lr", lr, "step size");
-    v("batch", batch, "rows per update");
+    v("lr", lr, "step size", above(0));
+    v("batch", batch, "rows per update", at_least(1));
   }
 };
 
 struct OuterConfig {
   std::string method = "sac";
+  std::string model = "m";
   bool verbose = false;
   float tau = 0.01f;
   int seed = 0;
@@ -27,9 +28,10 @@ struct OuterConfig {
   template <class V>
   void visit(V& v) {
     v.choice("method", method, {"sac", "lagea"}, "which learner");
+    v("model", model, "free text");
     v("verbose", verbose, "print more");
-    v("tau", tau, "Polyak rate");
-    v("seed", seed, "run seed");
+    v("tau", tau, "Polyak rate", within(0, 1));
+    v("seed", seed, "run seed", at_least(0));
     v.section("inner", inner);
   }
 };
@@ -130,6 +132,59 @@ TEST(ConfigTest, TomlRoundTripThroughTheSameFields) {
   EXPECT_FLOAT_EQ(d.tau, 0.25f);
   EXPECT_NE(text.find("[inner]"), std::string::npos);
   EXPECT_NE(text.find("# rows per update"), std::string::npos);
+}
+
+TEST(ConfigTest, ValuesOutsideAKeysRangeAreRefusedWhereverTheyAreSet) {
+  OuterConfig c;
+  auto error = [&](const std::string& a) {
+    try {
+      apply_overrides(c, {a});
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error("inner.lr=-0.1"), "config key 'inner.lr': -0.1 must be > 0");
+  EXPECT_EQ(error("inner.lr=0"), "config key 'inner.lr': 0 must be > 0");
+  EXPECT_EQ(error("inner.batch=0"), "config key 'inner.batch': 0 must be >= 1");
+  EXPECT_EQ(error("tau=1.5"), "config key 'tau': 1.5 must be in [0, 1]");
+  EXPECT_NE(error("seed=99999999999999999999").find("out of range"), std::string::npos);
+  EXPECT_EQ(error("tau=1"), "");
+  EXPECT_EQ(c.tau, 1.0f);
+  auto fields = config_fields(c);
+  EXPECT_THROW(apply_toml_text(fields, "[inner]\nbatch = -3\n", "bad.toml"), Error);
+  c.inner.lr = -1;  // set in code: check_ranges catches it
+  auto coded = config_fields(c);
+  EXPECT_THROW(check_ranges(coded), Error);
+  EXPECT_NE(describe(coded).find("inner.batch = 256 (>= 1)"), std::string::npos);
+}
+
+// config.toml is read back on --resume and by `lagea eval`: every string must survive it.
+TEST(ConfigTest, HostileStringsRoundTripThroughToml) {
+  for (std::string hostile :
+       {std::string("my\"model"), std::string("back\\slash\\"), std::string("  spaced  "),
+        std::string("\"quoted\""), std::string("new\nline\ttab"), std::string("a'b''c"),
+        std::string("# not a comment"), std::string("")}) {
+    OuterConfig c;
+    c.model = hostile;
+    auto fields = config_fields(c);
+    std::string text = to_toml(fields);
+    OuterConfig back;
+    auto back_fields = config_fields(back);
+    apply_toml_text(back_fields, text, "config.toml");
+    EXPECT_EQ(back.model, hostile) << text;
+  }
+}
+
+TEST(ConfigTest, ADirectoryIsNoConfigFile) {
+  OuterConfig c;
+  auto fields = config_fields(c);
+  try {
+    apply_toml_file(fields, testing::TempDir());
+    FAIL() << "a directory was read as an empty config";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ConfigTest, TomlErrorsNameTheFileAndKey) {

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include "core/config.h"
 #include "core/error.h"
 #include "experiments/launch.h"
 
@@ -57,6 +60,47 @@ TEST(RunConfig, RefusesBadKeysAndValues) {
   EXPECT_NE(error_of({"train.steps=0"}).find("train.steps"), std::string::npos);
   EXPECT_NE(error_of({"sac.batch_size"}).find("key=value"), std::string::npos);
   EXPECT_EQ(error_of({"sac.gamma=0.9"}), "");
+}
+
+// Every numeric key says which values it accepts, so none can reach a libtorch abort.
+TEST(RunConfig, EveryNumericKeyDeclaresItsRange) {
+  RunConfig c;
+  for (const auto& f : config_fields(c)) {
+    if (f.type == "int" || f.type == "float") EXPECT_TRUE(f.bounds.declared) << f.key;
+  }
+}
+
+TEST(RunConfig, ValuesThatUsedToAbortAreRefusedNamingTheKey) {
+  for (const char* set :
+       {"sac.actor_lr=-0.1", "sac.critic_lr=-0.1", "sac.alpha_lr=0", "shaping.heads.lr=-0.1",
+        "shaping.heads.out=0", "feedback.num_frames=0", "shaping.key_frames.max_frames=0",
+        "train.threads=1000", "train.steps=99999999999999999999", "sac.gamma=1.5",
+        "shaping.reward.alpha_min=0.99"}) {
+    std::string key(set, std::string_view(set).find('='));
+    std::string error = error_of({set});
+    EXPECT_NE(error.find("'" + key + "'"), std::string::npos) << set << ": " << error;
+  }
+}
+
+// Every free-text key (model names, URLs, paths, prompts) survives config.toml, which --resume
+// and `lagea eval` read back.
+TEST(RunConfig, EveryStringKeyRoundTripsHostileCharacters) {
+  const std::string hostile = "my\"model\\ \t'x' # [y]";
+  RunConfig c;
+  auto fields = config_fields(c);
+  std::vector<std::string> keys;
+  for (auto& f : fields) {
+    if (f.type != "string" || !f.choices.empty()) continue;
+    f.parse(std::string("\"") + hostile + "\"");
+    keys.push_back(f.key);
+  }
+  ASSERT_GT(keys.size(), 5u);
+  RunConfig back;
+  auto back_fields = config_fields(back);
+  apply_toml_text(back_fields, lagea::to_toml(fields), "config.toml");
+  EXPECT_EQ(lagea::to_toml(back_fields), lagea::to_toml(fields));
+  EXPECT_EQ(back.feedback.model, hostile);
+  EXPECT_EQ(back.env.task, hostile);  // validate() would refuse it; the file keeps it intact
 }
 
 TEST(RunConfig, EffectiveConfigReadsBackIdentically) {

@@ -253,6 +253,40 @@ TEST(OpenAiBackend, ApiKeyNeverReachesLogsOrFiles) {
   std::filesystem::remove(path);
 }
 
+// A reply that is not UTF-8 used to abort training when feedback.jsonl was written (rc 134); a
+// reply's content that echoes the key must not be stored either.
+TEST(OpenAiBackend, HostileRepliesAreCountedFailuresAndWrittenSafely) {
+  const std::string key = "sk-lagea-echo-51c2";
+  ::setenv("LAGEA_TEST_VLM_KEY", key.c_str(), 1);
+  auto server =
+      TestServer::sequence({{.body = "{\"choices\": [{\"message\": {\"content\": \"\xFF\xFE\"}}]}"},
+                            {.status = 400, .body = "\xC3\x28 bad key " + key},
+                            {.body = chat_reply("Your key " + key + " is not valid JSON")}});
+  FeedbackConfig c = fast_config();
+  c.http.api_key_env = "LAGEA_TEST_VLM_KEY";
+  c.max_attempts = 2;
+  auto path = std::filesystem::temp_directory_path() / "lagea_feedback_hostile_test.jsonl";
+  std::filesystem::remove(path);
+  {
+    auto backend = make_openai_backend(server->url() + "/v1", c);
+    FeedbackLog log(path.string());
+    for (uint64_t e = 0; e < 3; ++e) {
+      Delivery d{e, "pick-place-v2", "", backend->reflect(record_with_frames(), "", e)};
+      EXPECT_FALSE(d.result.ok());
+      EXPECT_NO_THROW(log.write(d));
+    }
+  }
+  ::unsetenv("LAGEA_TEST_VLM_KEY");
+  std::ifstream in(path);
+  int lines = 0;
+  for (std::string line; std::getline(in, line); ++lines) {
+    EXPECT_NO_THROW(json::parse(line)) << line;
+    EXPECT_EQ(line.find(key), std::string::npos) << line;
+  }
+  EXPECT_EQ(lines, 3);
+  std::filesystem::remove(path);
+}
+
 TEST(Backends, SpecSelectsTheBackend) {
   FeedbackConfig c;
   auto builtin = make_backend(c, 1);

@@ -56,6 +56,21 @@ TEST(Reflection, AcceptsACodeFence) {
   EXPECT_TRUE(parse_reflection(fenced, limits()).reflection);
 }
 
+// Servers that do not enforce the schema wrap the object in prose: the block is taken, and the
+// reply counts as repaired.
+TEST(Reflection, FencedBlockInsideProseIsExtractedAndCountsAsRepaired) {
+  std::string prose = "Sure! Here is my reflection:\n```json\n" + valid_failure().dump(2) +
+                      "\n```\nLet me know if you need more.";
+  auto result = parse_reflection(prose, limits());
+  ASSERT_TRUE(result.reflection) << dump(result.violations);
+  EXPECT_TRUE(result.repaired);
+  EXPECT_EQ(result.reflection->primary_error.code, "failed_grasp");
+  EXPECT_FALSE(parse_reflection("```json\n" + valid_failure().dump() + "\n```", limits()).repaired);
+  auto broken = parse_reflection("Here: ```json {\"task\": ``` done", limits());
+  ASSERT_EQ(broken.violations.size(), 1u);
+  EXPECT_EQ(broken.violations[0].kind, ViolationKind::not_json);
+}
+
 TEST(Reflection, NotJsonAndNotObject) {
   auto a = parse_reflection("The robot failed.", limits());
   EXPECT_FALSE(a.reflection);

@@ -138,6 +138,27 @@ TEST(HttpJsonClient, ApiKeyIsSentButNeverInErrors) {
   ::unsetenv("LAGEA_NET_TEST_KEY");
 }
 
+// Gateways echo the key in their errors, and bodies need not be UTF-8: the error line is safe to
+// print and to store in JSON either way.
+TEST(HttpJsonClient, ErrorBodiesAreRedactedAndMadeValidUtf8) {
+  const std::string key = "sk-echoed-4b1d";
+  ::setenv("LAGEA_NET_TEST_KEY", key.c_str(), 1);
+  HttpConfig c = fast_config();
+  c.api_key_env = "LAGEA_NET_TEST_KEY";
+  for (TestReply reply :
+       {TestReply{.status = 401, .body = "Incorrect API key provided: " + key + " \xFF\xFE\n"},
+        TestReply{.status = 200, .body = "\xC3(not json) " + key, .content_type = "text/plain"}}) {
+    auto server = TestServer::sequence({reply});
+    HttpResponse r = HttpJsonClient(server->url(), c).post_json("/x", {});
+    EXPECT_FALSE(r.ok());
+    EXPECT_EQ(r.error.find(key), std::string::npos) << r.error;
+    EXPECT_NE(r.error.find("[redacted]"), std::string::npos) << r.error;
+    EXPECT_NO_THROW(nlohmann::json(r.error).dump());  // valid UTF-8
+    EXPECT_EQ(r.error.find('\n'), std::string::npos);
+  }
+  ::unsetenv("LAGEA_NET_TEST_KEY");
+}
+
 TEST(HttpJsonClient, MissingKeyVariableNamesItWithoutValue) {
   ::unsetenv("LAGEA_NET_NO_SUCH_KEY");
   HttpConfig c = fast_config();

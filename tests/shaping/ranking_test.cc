@@ -26,9 +26,9 @@ TEST(PositivePath, UpToTheFirstSuccessThenItsConsecutiveRun) {
   // first success at 12, run 12-13, a later success at 15 is not on the path
   EXPECT_EQ(positive_path_length(flags({12, 13, 15}, 20)), 14);
   EXPECT_EQ(positive_path_length(flags({0}, 5)), 1);
-  EXPECT_EQ(positive_path_length(flags({4}, 5)), 5);            // success only at the end
-  EXPECT_EQ(positive_path_length(flags({2, 3, 4}, 5)), 5);      // run to the end
-  EXPECT_EQ(positive_path_length(flags({}, 5)), 0);             // no success: negatives
+  EXPECT_EQ(positive_path_length(flags({4}, 5)), 5);        // success only at the end
+  EXPECT_EQ(positive_path_length(flags({2, 3, 4}, 5)), 5);  // run to the end
+  EXPECT_EQ(positive_path_length(flags({}, 5)), 0);         // no success: negatives
   EXPECT_EQ(positive_path_length(std::vector<uint8_t>{}), 0);
 }
 
