@@ -61,8 +61,12 @@ Command train_command() {
           if (*seed) a.seed = o->seed;
           if (*threads) a.threads = o->threads;
           experiments::TrainOptions options = experiments::plan_training(a);
-          fmt::print("{} run {} ({} {} {}, {} steps)\n", a.resume.empty() ? "starting" : "resuming",
-                     options.run_dir.string(), options.config.train.method, options.config.env.task,
+          const char* what = options.restart  ? "restarting from step 0 (it stopped before its "
+                                                "first checkpoint; same config) the"
+                             : options.resume ? "resuming"
+                                              : "starting";
+          fmt::print("{} run {} ({} {} {}, {} steps)\n", what, options.run_dir.string(),
+                     options.config.train.method, options.config.env.task,
                      options.config.env.variant, options.config.train.steps);
           std::fflush(stdout);
           auto config = options.config;

@@ -39,16 +39,22 @@ TrainOptions plan_training(const TrainArgs& args) {
   TrainOptions options;
   options.resume = !args.resume.empty();
   if (options.resume) {
+    if (!args.run_dir.empty() && fs::path(args.run_dir) != fs::path(args.resume)) {
+      fail(
+          "--resume continues '{}' in place; --run-dir '{}' does not apply (copy the directory "
+          "to branch a run)",
+          args.resume, args.run_dir);
+    }
     options.config = load_run_config(args.resume);
     options.run_dir = args.resume;
-    if (!fs::exists(RunDir{args.resume}.latest_checkpoint())) {
-      fail("cannot resume '{}': it has no checkpoints/latest.ckpt", args.resume);
-    }
+    // stopped before its first checkpoint: nothing to continue, so start it over, same config
+    options.restart = !fs::exists(RunDir{args.resume}.latest_checkpoint());
+    options.resume = !options.restart;
   }
   auto sets = args.sets;
   for (auto& s : flag_assignments(args)) sets.push_back(std::move(s));
   configure(options.config, args.config_file, sets);
-  if (!options.resume) {
+  if (!options.resume && !options.restart) {
     const auto& c = options.config;
     options.run_dir =
         args.run_dir.empty()

@@ -23,7 +23,8 @@ struct TrainArgs {
 // The configuration is built in layers, later winning: defaults (or, when resuming, the run's
 // config.toml), --config, --set, then the dedicated flags (--task is env.task, --steps is
 // train.steps, ...). Throws lagea::Error for unknown keys, bad values, a missing run directory
-// to resume or an existing one to start.
+// to resume or an existing one to start. --resume of a run stopped before its first checkpoint
+// plans a restart from step 0 with its config.
 TrainOptions plan_training(const TrainArgs& args);
 
 struct EvalArgs {

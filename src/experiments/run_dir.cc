@@ -1,7 +1,10 @@
 #include "experiments/run_dir.h"
 
+#include <fcntl.h>
 #include <fmt/chrono.h>
 #include <fmt/format.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
@@ -37,6 +40,28 @@ std::string read_file(const fs::path& path) {
   std::stringstream buffer;
   buffer << in.rdbuf();
   return buffer.str();
+}
+
+RunDirLock::RunDirLock(const RunDir& dir) {
+  fd_ = ::open(dir.lock().c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) {
+    fail("cannot open '{}' to lock the run directory: {}", dir.lock().string(),
+         std::strerror(errno));
+  }
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    std::string holder = read_file(dir.lock());
+    ::close(fd_);
+    fail("run directory '{}' is in use by process {} (a lagea train of this run is still going)",
+         dir.root.string(), holder.empty() ? "?" : holder);
+  }
+  std::string pid = std::to_string(::getpid());
+  if (::ftruncate(fd_, 0) != 0 || ::write(fd_, pid.data(), pid.size()) < 0) {
+    // the lock holds without the PID; only the message of a refused second process is poorer
+  }
+}
+
+RunDirLock::~RunDirLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing releases the flock
 }
 
 CsvLog::CsvLog(fs::path path, const std::vector<std::string>& header, int64_t resume_bytes)

@@ -2,6 +2,7 @@
 //   config.toml   the effective configuration      metrics.csv  one row per training episode
 //   eval.csv      one row per evaluation           summary.json the run's outcome
 //   curve.png     learning curve                   checkpoints/latest.ckpt
+//   feedback.jsonl one line per reflection           .lock        held by the process training it
 #pragma once
 
 #include <cstdint>
@@ -22,6 +23,24 @@ struct RunDir {
   std::filesystem::path curve() const { return root / "curve.png"; }
   std::filesystem::path checkpoints() const { return root / "checkpoints"; }
   std::filesystem::path latest_checkpoint() const { return checkpoints() / "latest.ckpt"; }
+  std::filesystem::path feedback() const { return root / "feedback.jsonl"; }
+  std::filesystem::path lock() const { return root / ".lock"; }
+};
+
+// An exclusive flock on a run directory's .lock for the life of the object, so two processes
+// never train one run (a --resume of a run still going would duplicate its log rows). The
+// holder's PID is written into the file; the kernel drops the lock when the process dies, so a
+// killed run never leaves a stale lock behind.
+class RunDirLock {
+ public:
+  // Throws lagea::Error naming the holder's PID when another process (or object) holds it.
+  explicit RunDirLock(const RunDir& dir);
+  ~RunDirLock();
+  RunDirLock(const RunDirLock&) = delete;
+  RunDirLock& operator=(const RunDirLock&) = delete;
+
+ private:
+  int fd_ = -1;
 };
 
 // "runs/<task>__<method>__<seed>__<YYYYmmdd-HHMMSS>", the CleanRL naming.

@@ -3,11 +3,18 @@
 #pragma once
 
 #include <csignal>
+#include <cstddef>
+#include <vector>
 
 namespace lagea::experiments {
 
 // While one exists, SIGINT and SIGTERM only set the flag; the old handlers come back after.
 // Installed without SA_RESTART, so a blocking waitpid() returns EINTR and its caller can act.
+// The handler runs on an alternate stack of the constructing thread (the one kill(pid) reaches
+// first): library kernels on that thread may keep data below the stack pointer, beyond the ABI's
+// red zone, and a signal frame pushed there corrupted the heap in about 1 of 5 Ctrl-Cs during a
+// SAC update (seen: glibc "corrupted size vs. prev_size" in 5 of 24 tries; 0 of 24 with the
+// alternate stack).
 class StopSignals {
  public:
   StopSignals();  // clears the flag
@@ -18,6 +25,9 @@ class StopSignals {
   static bool requested();
 
  private:
+  static constexpr size_t kAltStackBytes = 64 << 10;
+  std::vector<char> alt_stack_;
+  stack_t old_stack_ = {};
   struct sigaction old_int_ = {}, old_term_ = {};
 };
 

@@ -35,13 +35,9 @@ std::optional<FeedbackChannel> make_feedback(const RunConfig& c, const TrainEnv&
                                              const FrameEncoder* frames, MethodRunner& method,
                                              const RunDir& dir) {
   if (!method.spec().inputs.feedback) return std::nullopt;
-  FeedbackChannelOptions o{c.delivery,
-                           c.feedback,
-                           c.shaping.key_frames.mode == "vlm",
-                           frames->camera(),
-                           frames->dim(),
-                           dir.root / "feedback.jsonl",
-                           stream_seed(c.env.seed, RngStream::kFeedback)};
+  FeedbackChannelOptions o{
+      c.delivery,    c.feedback,     c.shaping.key_frames.mode == "vlm",           frames->camera(),
+      frames->dim(), dir.feedback(), stream_seed(c.env.seed, RngStream::kFeedback)};
   return std::make_optional<FeedbackChannel>(o, env, method.method(), *method.texts(),
                                              env.instruction());
 }
@@ -119,9 +115,12 @@ class Trainer {
 
   TrainResult run() {
     fs::create_directories(dir_.checkpoints());
+    RunDirLock lock(dir_);  // one process per run, for as long as it trains
     if (options_.resume) {
       resume();
     } else {
+      // a restarted run rewrites every log; feedback.jsonl alone is appended to
+      if (options_.restart) fs::remove(dir_.feedback());
       write_file_atomic(dir_.config(), to_toml(config_));
       logs_.emplace(dir_, stat_columns(method_));
       start_episode();
@@ -156,7 +155,10 @@ class Trainer {
       obs_ = std::move(s.obs);
     }
     if (state_.step % config_.eval.every == 0) evaluate_now();
-    if (state_.step % config_.train.checkpoint_every == 0) checkpoint();
+    // and one right after warm-up, so a run killed early still resumes
+    if (state_.step % config_.train.checkpoint_every == 0 || state_.step == config_.train.warmup) {
+      checkpoint();
+    }
     progress_.update(state_.step);
   }
 
@@ -257,6 +259,10 @@ class Trainer {
     std::vector<float> saved_obs;
     restore_trainer_state(in, state_, rng_, saved_obs, episode_actions_, buffer_.layout(),
                           stats_.size());
+    if (config_.train.steps < state_.step) {
+      fail("cannot resume '{}' to {} steps: it has done {} already (give a larger --steps)",
+           dir_.root.string(), config_.train.steps, state_.step);
+    }
     agents_.restore(in);
     buffer_.restore(in);
     if (frames_) frames_->restore(in);

@@ -24,7 +24,8 @@ using EnvFactory = std::function<std::unique_ptr<TrainEnv>(const env::EnvConfig&
 struct TrainOptions {
   RunConfig config;
   std::filesystem::path run_dir;
-  bool resume = false;  // continue from run_dir/checkpoints/latest.ckpt
+  bool resume = false;   // continue from run_dir/checkpoints/latest.ckpt
+  bool restart = false;  // run_dir holds a run stopped before its first checkpoint: start it over
   EnvFactory make_env = make_task_env;
   std::FILE* out = stdout;  // progress; a TTY gets one updating line, else one line per eval
 };

@@ -13,8 +13,7 @@ namespace lagea::net {
 // Valid UTF-8 on one line: each byte that does not start a well-formed UTF-8 sequence becomes
 // U+FFFD, control characters (line breaks included) become spaces, and text over `max_bytes`
 // is cut at a character boundary with "..." appended.
-std::string printable(std::string_view text,
-                      size_t max_bytes = std::numeric_limits<size_t>::max());
+std::string printable(std::string_view text, size_t max_bytes = std::numeric_limits<size_t>::max());
 
 // `text` with every occurrence of `secret` replaced by "[redacted]"; unchanged when secret is
 // empty.

@@ -7,6 +7,7 @@
 #include "core/config.h"
 #include "core/error.h"
 #include "experiments/launch.h"
+#include "experiments/run_dir.h"
 
 namespace lagea::experiments {
 namespace {
@@ -128,6 +129,30 @@ TEST(PlanTraining, FlagsWinOverSetAndResumeNeedsARun) {
   TrainArgs r;
   r.resume = "/nonexistent/lagea-run";
   EXPECT_THROW(plan_training(r), Error);
+}
+
+// A run killed before its first checkpoint has a config and logs but nothing to continue from:
+// --resume starts it over with its config instead of a dead end ("no checkpoint" / "already
+// holds a run"). --run-dir beside --resume is refused, not ignored.
+TEST(PlanTraining, ResumeWithoutACheckpointRestartsAndRunDirIsRefused) {
+  auto dir = std::filesystem::temp_directory_path() / "lagea_plan_restart";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  RunConfig c;
+  configure(c, "", {"env.seed=7", "train.steps=123"});
+  write_file_atomic(RunDir{dir}.config(), to_toml(c));
+  TrainArgs a;
+  a.resume = dir.string();
+  TrainOptions o = plan_training(a);
+  EXPECT_TRUE(o.restart);
+  EXPECT_FALSE(o.resume);
+  EXPECT_EQ(o.config.env.seed, 7);
+  EXPECT_EQ(o.run_dir, dir);
+  a.run_dir = "/tmp/elsewhere";
+  EXPECT_THROW(plan_training(a), Error);
+  a.run_dir = dir.string();  // the same directory is fine
+  EXPECT_NO_THROW(plan_training(a));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

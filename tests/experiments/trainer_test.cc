@@ -1,6 +1,7 @@
 #include "experiments/trainer.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <fstream>
@@ -79,11 +80,12 @@ class TrainerTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(root_); }
 
-  TrainResult run(const fs::path& dir, int64_t steps, bool resume = false) {
+  TrainResult run(const fs::path& dir, int64_t steps, bool resume = false, bool restart = false) {
     TrainOptions o;
     o.config = tiny_config(steps);
     o.run_dir = dir;
     o.resume = resume;
+    o.restart = restart;
     o.out = nullptr;
     o.make_env = [](const env::EnvConfig&) { return std::make_unique<PointMassEnv>(); };
     return train(std::move(o));
@@ -127,6 +129,48 @@ TEST_F(TrainerTest, ResumeContinuesBitIdentically) {
             deterministic_columns(RunDir{split}.metrics()));
   EXPECT_EQ(deterministic_columns(RunDir{straight}.eval()),
             deterministic_columns(RunDir{split}.eval()));
+}
+
+// Killed before its first checkpoint (here: the checkpoint deleted, logs and a stale
+// feedback.jsonl left behind), the run restarts from step 0 and ends as an uninterrupted one.
+TEST_F(TrainerTest, RestartedRunEqualsAnUninterruptedOne) {
+  fs::path straight = root_ / "straight", killed = root_ / "killed";
+  run(straight, 300);
+  run(killed, 300);
+  fs::remove_all(RunDir{killed}.checkpoints());
+  std::ofstream(RunDir{killed}.feedback()) << "{\"stale\": true}\n";
+  EXPECT_EQ(run(killed, 300, /*resume=*/false, /*restart=*/true).resumed_from, 0);
+  EXPECT_EQ(agent_parameters(straight), agent_parameters(killed));
+  EXPECT_EQ(deterministic_columns(RunDir{straight}.metrics()),
+            deterministic_columns(RunDir{killed}.metrics()));
+  EXPECT_FALSE(fs::exists(RunDir{killed}.feedback()));
+}
+
+TEST_F(TrainerTest, ResumeToFewerStepsThanDoneIsRefused) {
+  fs::path dir = root_ / "run";
+  run(dir, 300);
+  try {
+    run(dir, 200, /*resume=*/true);
+    FAIL() << "resuming to 200 of 300 done steps was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("done 300 already"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(read_csv(RunDir{dir}.metrics()).rows.size(), 15u);  // untouched
+}
+
+// Two processes on one run would interleave their log rows; the second is refused by name.
+TEST_F(TrainerTest, ARunDirInUseIsRefusedNamingTheHolder) {
+  fs::path dir = root_ / "run";
+  run(dir, 100);
+  RunDirLock held(RunDir{dir});
+  try {
+    run(dir, 200, /*resume=*/true);
+    FAIL() << "a locked run directory was trained";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("in use by process " + std::to_string(::getpid())),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // A divergence ends its episode, is counted in metrics.csv and summary.json, and training goes on.

@@ -1,8 +1,8 @@
 #include "net/server_text.h"
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace lagea::net {
@@ -13,10 +13,12 @@ const std::string kFffd = "\xEF\xBF\xBD";
 TEST(Printable, InvalidUtf8BecomesReplacementCharacters) {
   EXPECT_EQ(printable("ok \xC3\xA9 \xE2\x82\xAC \xF0\x9F\x98\x80"),
             "ok \xC3\xA9 \xE2\x82\xAC \xF0\x9F\x98\x80");  // 2-, 3- and 4-byte characters kept
-  EXPECT_EQ(printable("a\xFF" "b"), "a" + kFffd + "b");
-  EXPECT_EQ(printable("\xC3"), kFffd);                            // truncated sequence
-  EXPECT_EQ(printable("\xC0\xAF"), kFffd + kFffd);                // overlong '/'
-  EXPECT_EQ(printable("\xED\xA0\x80"), kFffd + kFffd + kFffd);    // a UTF-16 surrogate
+  EXPECT_EQ(printable("a\xFF"
+                      "b"),
+            "a" + kFffd + "b");
+  EXPECT_EQ(printable("\xC3"), kFffd);                           // truncated sequence
+  EXPECT_EQ(printable("\xC0\xAF"), kFffd + kFffd);               // overlong '/'
+  EXPECT_EQ(printable("\xED\xA0\x80"), kFffd + kFffd + kFffd);   // a UTF-16 surrogate
   EXPECT_EQ(printable("\xF4\x90\x80\x80").substr(0, 3), kFffd);  // above U+10FFFF
   // what the JSON writer of feedback.jsonl accepts
   EXPECT_NO_THROW(nlohmann::json(printable("\x80\xBF\xFE\xC3(")).dump());
