@@ -156,7 +156,7 @@ struct RhoConfig {
 
 // Relay RL (FuRL): a plain sparse-reward agent takes turns with the main agent.
 struct RelayConfig {
-  bool enabled = false;
+  bool enabled = true;
   std::string freqs = "50,100,150,200";
   double noise_std = 0.2;
   int stop_after_positive = 2500;
@@ -164,7 +164,8 @@ struct RelayConfig {
   template <class V>
   void visit(V& v) {
     v("enabled", enabled,
-      "lagea also runs relay RL (reference code; Algorithm 1 has none); relay, furl* always do");
+      "lagea also runs relay RL (the reference code behind the paper's numbers; Algorithm 1 has "
+      "none; docs/shaping.md has the measurement); relay, furl* always do");
     v("freqs", freqs, "comma-separated relay_freq choices drawn per episode (FuRL)");
     v("noise_std", noise_std, "std of the plain agent's action noise (FuRL)", at_least(0));
     v("stop_after_positive", stop_after_positive,

@@ -466,8 +466,8 @@ TEST_P(EveryMethod, TrainsThreeEpisodesWithFiniteLosses) {
   LoopRun run = run_loop({GetParam(), GetParam(), {}}, 3 * kHorizon);
   EXPECT_EQ(run.result.steps, 3 * kHorizon);
   expect_finite_training(run, 3);
-  // relay methods train a second, plain agent, which the checkpoint keeps beside the main one
-  bool relay = GetParam() == "relay" || GetParam().starts_with("furl");
+  // relay methods (lagea by default) train a second, plain agent, which the checkpoint keeps
+  bool relay = GetParam() == "relay" || GetParam().starts_with("furl") || GetParam() == "lagea";
   learn::ArchiveReader checkpoint(RunDir{run.result.run_dir}.latest_checkpoint().string());
   EXPECT_EQ(checkpoint.has("plain.sac"), relay);
   if (relay) EXPECT_EQ(run.column("relay_active").back(), 1.0);

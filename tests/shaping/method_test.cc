@@ -88,8 +88,8 @@ TEST(MakeMethod, ConventionsPerMethod) {
     EXPECT_EQ(m->task_reward(false), -1.0f) << name;
     EXPECT_EQ(find_method(name).inputs.feedback, lagea) << name;
     EXPECT_EQ(find_method(name).inputs.frames, name != "sac") << name;
-    bool relay = name == "relay" || name == "furl" || name == "furl-no-goal";
-    EXPECT_EQ(m->relay() != nullptr, relay) << name;
+    bool relay = name == "relay" || name == "furl" || name == "furl-no-goal" || lagea;
+    EXPECT_EQ(m->relay() != nullptr, relay) << name;  // lagea: relay.enabled, on by default
   }
 }
 
@@ -369,17 +369,17 @@ TEST(Furl, RelayStopsWhenThePositiveStoreHoldsTheThreshold) {
   EXPECT_FALSE(m->relay()->active());
 }
 
-TEST(Lagea, RelayIsASwitchOffByDefault) {
+TEST(Lagea, RelayIsASwitchOnByDefault) {
   World w;
-  auto plain = make("lagea", w);
-  EXPECT_EQ(plain->relay(), nullptr);
-  EXPECT_LT(plain->columns().find("relay_active"), 0);
-  ShapingConfig c;
-  c.relay.enabled = true;
-  auto relayed = make("lagea", w, c);
+  auto relayed = make("lagea", w);
   ASSERT_NE(relayed->relay(), nullptr);
   EXPECT_EQ(relayed->update(w.batch(16, 0.3f, *relayed), 0).stats.get("relay_active"), 1.0);
-  EXPECT_NE(make("furl", w)->relay(), nullptr);  // furl relays whatever the switch says
+  ShapingConfig c;
+  c.relay.enabled = false;
+  auto plain = make("lagea", w, c);
+  EXPECT_EQ(plain->relay(), nullptr);
+  EXPECT_LT(plain->columns().find("relay_active"), 0);
+  EXPECT_NE(make("furl", w, c)->relay(), nullptr);  // furl relays whatever the switch says
 }
 
 // Rows without feedback all carry E_f(0); L_sym must not see them.
