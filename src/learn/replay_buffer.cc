@@ -1,8 +1,11 @@
 #include "learn/replay_buffer.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cstring>
 
+#include "core/allocator.h"
 #include "core/error.h"
 
 namespace lagea::learn {
@@ -27,8 +30,20 @@ struct SaveHeader {
 
 }  // namespace
 
+namespace {
+
+// Batch::Batch checks before its members allocate.
+int checked_batch_size(const ReplayLayout& l, int n) {
+  double floats = 2.0 * l.obs_dim + l.action_dim + 2.0 * l.frame_dim + l.feedback_dim + 8;
+  check_fits_in_memory(static_cast<double>(n) * floats * sizeof(float),
+                       fmt::format("sac.batch_size = {}", n));
+  return n;
+}
+
+}  // namespace
+
 Batch::Batch(const ReplayLayout& l, int n)
-    : size(n),
+    : size(checked_batch_size(l, n)),
       rows(n),
       obs(size_t(n) * l.obs_dim),
       action(size_t(n) * l.action_dim),
@@ -65,6 +80,8 @@ ReplayBuffer::ReplayBuffer(const ReplayLayout& layout, int64_t capacity)
   frame_after_ = column(layout.frame_dim);
   feedback_ = column(layout.feedback_dim);
   width_ = w;
+  check_fits_in_memory(static_cast<double>(capacity) * width_ * sizeof(float),
+                       fmt::format("replay.capacity = {} ({} floats per row)", capacity, width_));
   // default-initialised on purpose: untouched pages cost no resident memory
   data_.reset(new float[static_cast<size_t>(capacity) * width_]);
 }

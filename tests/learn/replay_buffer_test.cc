@@ -51,6 +51,26 @@ TEST(ReplayBuffer, SampleReturnsStoredRowsIntact) {
   EXPECT_EQ(seen.size(), 6u);  // 32 uniform draws over 6 rows miss one with p < 0.03
 }
 
+// Sizes the machine cannot hold are refused with the number before anything is allocated (they
+// used to end in an out-of-memory abort).
+TEST(ReplayBuffer, SizesBeyondTheMachinesMemoryAreRefusedUpFront) {
+  ReplayLayout layout{.obs_dim = 39, .action_dim = 4, .frame_dim = 1024, .feedback_dim = 768};
+  auto message = [](auto make) {
+    try {
+      make();
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  std::string replay = message([&] { ReplayBuffer(layout, int64_t{100'000'000'000}); });
+  EXPECT_NE(replay.find("replay.capacity = 100000000000"), std::string::npos) << replay;
+  EXPECT_NE(replay.find("GiB of memory; this machine has"), std::string::npos) << replay;
+  std::string batch = message([&] { Batch(layout, 100'000'000); });
+  EXPECT_NE(batch.find("sac.batch_size = 100000000"), std::string::npos) << batch;
+  EXPECT_EQ(message([&] { ReplayBuffer(layout, 1000); }), "");
+}
+
 TEST(ReplayBuffer, RingOverwritesOldest) {
   ReplayBuffer buffer(kLayout, 4);
   for (int i = 0; i < 6; ++i) add_tagged(buffer, float(i), 0, i);
