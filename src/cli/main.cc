@@ -15,6 +15,17 @@ namespace {
 constexpr int kExitError = 2;
 constexpr int kExitInterrupted = 3;
 
+// One line on stderr; with --json also {"ok": false, "error": ...} as the last line of stdout,
+// so a script reading the JSON gets an answer on failure too.
+int failed(const char* kind, const std::string& message, bool json) {
+  std::cerr << "lagea: " << kind << ": " << message << std::endl;
+  if (json) {
+    nlohmann::json out = {{"ok", false}, {"error", message}};
+    std::cout << out.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
+  }
+  return kExitError;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -40,20 +51,15 @@ int main(int argc, char** argv) {
     if (json) std::cout << summary.dump() << std::endl;
     if (summary.is_object() && summary.value("interrupted", false)) return kExitInterrupted;
   } catch (const lagea::Error& e) {
-    std::cerr << "lagea: error: " << e.what() << std::endl;
-    return kExitError;
+    return failed("error", e.what(), json);
   } catch (const std::filesystem::filesystem_error& e) {
-    std::cerr << "lagea: error: " << e.what() << std::endl;
-    return kExitError;
+    return failed("error", e.what(), json);
   } catch (const nlohmann::json::exception& e) {
-    std::cerr << "lagea: error: malformed JSON: " << e.what() << std::endl;
-    return kExitError;
+    return failed("error", fmt::format("malformed JSON: {}", e.what()), json);
   } catch (const std::exception& e) {  // nothing else should get here: say so
-    std::cerr << "lagea: internal error (please report it): " << e.what() << std::endl;
-    return kExitError;
+    return failed("internal error (please report it)", e.what(), json);
   } catch (...) {
-    std::cerr << "lagea: internal error (please report it): unknown exception" << std::endl;
-    return kExitError;
+    return failed("internal error (please report it)", "unknown exception", json);
   }
   return 0;
 }

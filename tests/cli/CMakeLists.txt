@@ -7,3 +7,8 @@ add_test(NAME cli.FilesystemErrorIsOneLineAndExitCodeTwo
 add_test(NAME cli.StopSignalsCheckpointAndExitThree
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/stop_signal_test.sh $<TARGET_FILE:lagea>
                  ${CMAKE_BINARY_DIR}/test-tmp/stop_signal_test)
+
+# --json answers on failure too: the error as the last line of stdout, besides stderr's line.
+add_test(NAME cli.JsonFailureIsAnOkFalseObject
+         COMMAND sh -c "$<TARGET_FILE:lagea> reflect --task rech --json >\"$0\" 2>/dev/null; rc=$?; cat \"$0\"; test $rc -eq 2 && python3 -c 'import json,sys; j=json.loads(open(sys.argv[1]).read().splitlines()[-1]); assert j[\"ok\"] is False and \"rech\" in j[\"error\"], j' \"$0\""
+         ${CMAKE_CURRENT_BINARY_DIR}/json_failure.txt)
