@@ -3,12 +3,14 @@
 // writing the checkpoint (`--resume` continues); CLI11's own codes for bad flags.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
 #include "cli/command.h"
 #include "core/allocator.h"
 #include "core/error.h"
+#include "core/nearest.h"
 
 namespace {
 
@@ -43,8 +45,19 @@ int main(int argc, char** argv) {
   }
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::vector<std::string> names;
+    for (const auto& command : commands()) names.emplace_back(command.name);
+    bool unknown_command = argc > 1 && argv[1][0] != '-' &&
+                           std::find(names.begin(), names.end(), argv[1]) == names.end();
+    std::string what = unknown_command ? fmt::format("unknown subcommand '{}'{}", argv[1],
+                                                     lagea::did_you_mean(argv[1], names))
+                                       : e.what();
+    return failed("error", fmt::format("{}; see --help", what), false);
   }
   try {
     nlohmann::json summary = action();

@@ -12,6 +12,7 @@
 #include <type_traits>
 
 #include "core/error.h"
+#include "core/nearest.h"
 
 namespace lagea {
 namespace {
@@ -208,7 +209,10 @@ void apply_override(std::vector<ConfigField>& fields, std::string_view assignmen
       return;
     }
   }
-  fail("unknown config key '{}' (see `lagea train --help-config` for the list)", key);
+  std::vector<std::string> keys;
+  for (const auto& f : fields) keys.push_back(f.key);
+  fail("unknown config key '{}'{} (see `lagea train --help-config` for the list)", key,
+       did_you_mean(key, keys));
 }
 
 namespace {

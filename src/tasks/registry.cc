@@ -4,9 +4,11 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cctype>
 #include <mutex>
 
 #include "core/error.h"
+#include "core/nearest.h"
 
 namespace lagea::tasks {
 
@@ -120,7 +122,16 @@ TaskName resolve_task_name(std::string_view name) {
     auto resolved = f->resolve ? f->resolve(*f, name) : exact_name(*f, name);
     if (resolved) return *resolved;
   }
-  fail("task '{}' is not known (expected one of: {})", name, fmt::join(task_names(), ", "));
+  std::vector<std::string> known = task_names();
+  for (const auto& n : task_names()) {  // without a version suffix ("-v2"), as users type them
+    size_t v = n.rfind("-v");
+    bool versioned =
+        v != std::string::npos && v + 2 < n.size() &&
+        std::all_of(n.begin() + v + 2, n.end(), [](char c) { return std::isdigit(c); });
+    if (versioned) known.push_back(n.substr(0, v));
+  }
+  fail("task '{}' is not known{} (expected one of: {})", name, did_you_mean(name, known),
+       fmt::join(task_names(), ", "));
 }
 
 std::unique_ptr<Task> make_task(std::string_view name) {

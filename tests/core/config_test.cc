@@ -59,6 +59,7 @@ TEST(ConfigTest, BadKeysAndValuesAreRefusedWithTheirNames) {
     }
   };
   expect_error("inner.lrr=1", "unknown config key 'inner.lrr'");
+  expect_error("inner.lrr=1", "(did you mean 'inner.lr'?)");
   expect_error("seed=seven", "'seven' is not an integer");
   expect_error("seed=1.5", "'1.5' is not an integer");
   expect_error("tau=nan", "'nan' is not a finite number");
