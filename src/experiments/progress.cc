@@ -20,10 +20,11 @@ std::string duration(double seconds) {
 
 }  // namespace
 
-Progress::Progress(std::FILE* out, int64_t total, Clock clock)
+Progress::Progress(std::FILE* out, int64_t total, int64_t warmup, Clock clock)
     : out_(out),
       tty_(out && ::isatty(fileno(out))),
       total_(total),
+      warmup_(warmup),
       clock_(std::move(clock)),
       last_draw_(clock_()) {}
 
@@ -31,7 +32,7 @@ double Progress::steps_per_s() const {
   if (samples_.empty()) return 0.0;
   const Sample& oldest = samples_.front();
   double s = std::chrono::duration<double>(clock_() - oldest.time).count();
-  return s <= 0 ? 0.0 : (step_ - oldest.step) / s;
+  return s < std::chrono::duration<double>(kSampleEvery).count() ? 0.0 : (step_ - oldest.step) / s;
 }
 
 double Progress::eta_s() const {
@@ -41,7 +42,8 @@ double Progress::eta_s() const {
 
 void Progress::update(int64_t step) {
   auto now = clock_();
-  if (samples_.empty()) samples_.push_back({now, step - 1});  // the session's first step
+  if (warmup_ > 0 && step == warmup_) samples_.clear();   // its rate says nothing of updates
+  if (samples_.empty()) samples_.push_back({now, step});  // the session's (or updates') start
   step_ = step;
   if (now - samples_.back().time >= kSampleEvery) samples_.push_back({now, step});
   while (samples_.size() > 2 && now - samples_[1].time >= kRateWindow) samples_.pop_front();
@@ -75,6 +77,7 @@ void Progress::draw() {
 }
 
 void Progress::eval(int64_t step, const EvalResult& r) {
+  update(step);  // the trainer evaluates before its own update() of this step
   last_eval_ = r.success_final;
   if (!out_ || tty_) return;
   double sps = steps_per_s();

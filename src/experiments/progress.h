@@ -17,12 +17,15 @@ namespace lagea::experiments {
 class Progress {
  public:
   using Clock = std::function<std::chrono::steady_clock::time_point()>;
-  // `clock` is the time source (tests pass their own).
-  Progress(std::FILE* out, int64_t total, Clock clock = std::chrono::steady_clock::now);
+  // `warmup`: the warm-up's last step; the rate starts over there, so the evaluation line
+  // printed at that step shows no ETA rather than the warm-up's. `clock` is the time source
+  // (tests pass their own).
+  Progress(std::FILE* out, int64_t total, int64_t warmup = 0,
+           Clock clock = std::chrono::steady_clock::now);
 
   void update(int64_t step);
-  // Steps per second over the last minute of updates (since the first update until a second of
-  // them has passed): a fast warm-up does not make the update phase's ETA.
+  // Steps per second over the last minute, counted from the first update on (none until a
+  // second of updates has passed): a fast warm-up does not make the update phase's ETA.
   double steps_per_s() const;
   // Seconds to the last step at that rate; negative when there is no rate yet.
   double eta_s() const;
@@ -43,7 +46,7 @@ class Progress {
 
   std::FILE* out_;
   bool tty_;
-  int64_t total_, step_ = 0;
+  int64_t total_, warmup_, step_ = 0;
   double last_eval_ = -1;
   std::string feedback_;     // " | fb ..." once feedback() was called
   std::deque<bool> recent_;  // last episodes' final-step success, for the rate shown

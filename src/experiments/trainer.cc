@@ -102,7 +102,7 @@ class Trainer {
         agents_(config_, env_->obs_dim(), env_->action_dim(), method_.method().relay()),
         action_(env_->action_dim()),
         rng_(stream_rng(config_.env.seed, RngStream::kLoop)),
-        progress_(o.out, config_.train.steps) {
+        progress_(o.out, config_.train.steps, config_.train.warmup) {
     state_.episode_stats.assign(stats_.size(), 0.0);
   }
   // An update that threw may leave the head training running on batch_, a later member.

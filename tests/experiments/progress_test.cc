@@ -11,13 +11,19 @@ using std::chrono::milliseconds;
 
 TEST(Progress, EtaFollowsTheRecentRateNotTheWarmUp) {
   auto now = std::chrono::steady_clock::time_point{};
-  Progress p(nullptr, 100'000, [&now] { return now; });
+  Progress p(nullptr, 100'000, 10'000, [&now] { return now; });
   // warm-up: 10,000 steps at 1,000 steps/s
-  for (int64_t step = 1; step <= 10'000; ++step) {
+  for (int64_t step = 1; step < 10'000; ++step) {
     now += milliseconds(1);
     p.update(step);
   }
   EXPECT_NEAR(p.steps_per_s(), 1000, 1);
+  // its last step starts the rate over: the evaluation line there shows no ETA, not the
+  // warm-up's (a 30k-step lagea run once printed "1375 steps/s ETA 0m14s" at step 10,000)
+  now += milliseconds(1);
+  p.eval(10'000, EvalResult{});  // the trainer evaluates at a step before its update() of it
+  EXPECT_EQ(p.steps_per_s(), 0);
+  EXPECT_LT(p.eta_s(), 0);
   // updates: 100 steps/s for two minutes
   for (int64_t step = 10'001; step <= 22'000; ++step) {
     now += milliseconds(10);
