@@ -135,7 +135,7 @@ std::vector<SweepRun> sweep_runs(const SweepPlan& plan) {
   return runs;
 }
 
-void run_sweep(const SweepPlan& plan, std::FILE* log) {
+bool run_sweep(const SweepPlan& plan, std::FILE* log) {
   check_plan(plan);
   fs::create_directories(plan.out);
   const std::vector<SweepRun> runs = sweep_runs(plan);
@@ -195,6 +195,7 @@ void run_sweep(const SweepPlan& plan, std::FILE* log) {
   fmt::print(log, "sweep session: {} of {} runs finished, {:.1f} min of wall-clock\n", done, total,
              std::chrono::duration<double>(Clock::now() - sweep_start).count() / 60);
   if (stop.requested()) fmt::print(log, "sweep stopped: rerun the same command to continue\n");
+  return stop.requested();
 }
 
 std::vector<SweepOutcome> collect_sweep(const SweepPlan& plan) {

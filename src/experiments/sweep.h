@@ -41,9 +41,9 @@ struct SweepOutcome {
 };
 
 // Trains every run that is not finished, `jobs` at a time, with a line per started and finished
-// run on `log`. SIGINT/SIGTERM stop the children (they checkpoint) and return early; rerunning
-// continues. Throws lagea::Error for an invalid plan.
-void run_sweep(const SweepPlan& plan, std::FILE* log = stdout);
+// run on `log`. SIGINT/SIGTERM stop the children (they checkpoint) and return early, true;
+// rerunning continues. Throws lagea::Error for an invalid plan.
+bool run_sweep(const SweepPlan& plan, std::FILE* log = stdout);
 
 std::vector<SweepOutcome> collect_sweep(const SweepPlan& plan);
 

@@ -136,19 +136,21 @@ TEST(Sweep, AStopSignalReachesTheChildrenAndEndsTheSweep) {
   ::chmod(script.c_str(), 0755);
   p.program = script.string();
   auto start = std::chrono::steady_clock::now();
-  std::thread sweep([&] { run_sweep(p, stderr); });
+  bool stopped = false;
+  std::thread sweep([&] { stopped = run_sweep(p, stderr); });
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   ::pthread_kill(sweep.native_handle(), SIGINT);
   sweep.join();
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
   EXPECT_EQ(lines(out / "stops.txt"), 2);  // both running children were told; no new ones
+  EXPECT_TRUE(stopped);                    // `lagea sweep` then exits with 3
   for (const auto& o : collect_sweep(p)) EXPECT_FALSE(o.finished);
 }
 
 TEST(Sweep, AFailedRunIsNotCountedAsFinished) {
   SweepPlan p = plan_in(fresh_dir("lagea_sweep_fail"));
   p.tasks = {"reach"}, p.seeds = {1};  // p.program is /bin/false
-  run_sweep(p, stderr);
+  EXPECT_FALSE(run_sweep(p, stderr));  // failed, not stopped
   for (const auto& o : collect_sweep(p)) EXPECT_FALSE(o.finished);
   EXPECT_NE(sweep_markdown(p, collect_sweep(p)).find("| reach | – | – |"), std::string::npos);
 }
