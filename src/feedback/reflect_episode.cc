@@ -1,6 +1,11 @@
 #include "feedback/reflect_episode.h"
 
+#include <fmt/ranges.h>
+
+#include <algorithm>
+
 #include "core/error.h"
+#include "core/nearest.h"
 #include "core/rng.h"
 #include "feedback/env_record.h"
 
@@ -13,6 +18,12 @@ Delivery reflect_episode(const ReflectOptions& o) {
   auto seed = static_cast<uint64_t>(o.env.seed);
   auto backend = make_backend(o.feedback, seed);  // fails early on a bad spec, before the episode
   env::Environment environment(o.env);
+  // the built-in critic never renders, so check the camera anyway: a typo is refused, not unused
+  const auto& cameras = environment.family().cameras;
+  if (!o.camera.empty() && std::find(cameras.begin(), cameras.end(), o.camera) == cameras.end()) {
+    fail("camera '{}' is not one of the {} family's{}: {}", o.camera, environment.family().name,
+         did_you_mean(o.camera, cameras), fmt::join(cameras, ", "));
+  }
   environment.reset(seed);
   bool frames = o.feedback.vlm != "builtin";
   EpisodeRecorder recorder(environment, o.feedback.num_frames);

@@ -67,5 +67,20 @@ TEST(ReflectEpisode, BadSpecFailsBeforeTheEpisode) {
   EXPECT_THROW(reflect_episode(o), Error);
 }
 
+// The built-in critic renders no frame, so a mistyped camera would go unnoticed: refused.
+TEST(ReflectEpisode, UnknownCameraIsRefusedEvenWithoutFrames) {
+  ReflectOptions o;
+  o.env.task = "reach-v2";
+  o.camera = "topview9";
+  try {
+    reflect_episode(o);
+    FAIL() << "camera 'topview9' was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean 'topview'"), std::string::npos) << e.what();
+  }
+  o.camera = "topview";
+  EXPECT_TRUE(reflect_episode(o).result.ok());
+}
+
 }  // namespace
 }  // namespace lagea::feedback
