@@ -61,13 +61,15 @@ Command train_command() {
           if (*seed) a.seed = o->seed;
           if (*threads) a.threads = o->threads;
           experiments::TrainOptions options = experiments::plan_training(a);
-          const char* what = options.restart  ? "restarting from step 0 (it stopped before its "
-                                                "first checkpoint; same config) the"
+          const char* what = options.restart  ? "restarting"
                              : options.resume ? "resuming"
                                               : "starting";
-          fmt::print("{} run {} ({} {} {}, {} steps)\n", what, options.run_dir.string(),
+          fmt::print("{} run {} ({} {} {}, {} steps){}\n", what, options.run_dir.string(),
                      options.config.train.method, options.config.env.task,
-                     options.config.env.variant, options.config.train.steps);
+                     options.config.env.variant, options.config.train.steps,
+                     options.restart ? " from step 0 with its config: it stopped before its "
+                                       "first checkpoint"
+                                     : "");
           std::fflush(stdout);
           auto config = options.config;
           auto result = experiments::train(std::move(options));

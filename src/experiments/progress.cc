@@ -70,9 +70,9 @@ void Progress::draw() {
                                 : std::accumulate(recent_.begin(), recent_.end(), 0.0) /
                                       static_cast<double>(recent_.size());
   std::string eval = last_eval_ < 0 ? "-" : fmt::format("{:.2f}", last_eval_);
-  fmt::print(
-      out_, "\rstep {}/{} | {:.0f} steps/s | ETA {} | eval success {} | episode success {:.2f}{} ",
-      step_, total_, sps, sps > 0 ? duration((total_ - step_) / sps) : "-", eval, rate, feedback_);
+  fmt::print(out_,
+             "\rstep {}/{} | {:.0f} steps/s | ETA {} | eval success {} | episode success {:.2f}{} ",
+             step_, total_, sps, sps > 0 ? duration(eta_s()) : "-", eval, rate, feedback_);
   std::fflush(out_);
 }
 

@@ -112,7 +112,7 @@ class Lagea : public MethodBase {
     const at::Tensor &z = in.z_after, &z_f = in.z_f, &z_g = in.z_g;
     at::Tensor y = b.success.to(torch::kFloat);
     at::Tensor u = row_weights(b.key_weight, z, z_g, a.u_clip) * in.has_feedback;
-    at::Tensor bce = bce_loss(feedback_psi(z, z_f), y, u, a.tau_bce);
+    at::Tensor bce = bce_loss(feedback_potential(z, z_f), y, u, a.tau_bce);
     at::Tensor nce = nce_loss(z_f, z, y, u, a.tau_nce);
     at::Tensor loss = a.lambda_bce * bce + a.lambda_nce * nce;
     stats.set(col_.loss_bce, bce.item<double>());
@@ -135,10 +135,6 @@ class Lagea : public MethodBase {
     heads_.step(loss);
   }
 
-  static at::Tensor feedback_psi(const at::Tensor& z, const at::Tensor& z_f) {
-    return (z * z_f).sum(1);
-  }
-
   void add_reward_stats(const ShapedReward& r, const ShapedInputs& in, const Batch& b,
                         const at::Tensor& has_fb, Stats& stats) const {
     stats.set(col_.r_goal, r.r_goal.mean().item<double>());
@@ -153,7 +149,7 @@ class Lagea : public MethodBase {
     auto signal = named(signal_stats(in, r, config_.reward));
     for (size_t i = 0; i < signal.size(); ++i) stats.set(col_.signal[i], signal[i].second);
     // the paper's discrimination gap: mean <z_t, z_f> on success rows minus on failure rows
-    at::Tensor psi = feedback_psi(in.z_after, in.z_f);
+    const at::Tensor& psi = r.psi_after;
     at::Tensor fb = has_fb > 0.5, win = (b.success > 0.5).logical_and(fb);
     at::Tensor lose = (b.success <= 0.5).logical_and(fb);
     if (win.any().item<bool>() && lose.any().item<bool>()) {

@@ -64,16 +64,17 @@ at::Tensor final_reward(const at::Tensor& r_task, const at::Tensor& r_tilde, dou
 ShapedReward shaped_reward(const ShapedInputs& in, double success_ema, const RewardConfig& reward,
                            const RhoConfig& rho) {
   ShapedReward out;
-  at::Tensor phi_before = goal_potential(in.z_before, in.z_y, in.z_g, reward.tau_goal);
-  at::Tensor phi_after = goal_potential(in.z_after, in.z_y, in.z_g, reward.tau_goal);
-  at::Tensor psi_before = feedback_potential(in.z_before, in.z_f);
-  at::Tensor psi_after = feedback_potential(in.z_after, in.z_f);
+  out.phi_before = goal_potential(in.z_before, in.z_y, in.z_g, reward.tau_goal);
+  out.phi_after = goal_potential(in.z_after, in.z_y, in.z_g, reward.tau_goal);
+  out.psi_before = feedback_potential(in.z_before, in.z_f);
+  out.psi_after = feedback_potential(in.z_after, in.z_f);
   if (reward.absolute) {
-    out.r_goal = phi_after;
-    out.r_fb = in.key_weight * psi_after;
+    out.r_goal = out.phi_after;
+    out.r_fb = in.key_weight * out.psi_after;
   } else {
-    out.r_goal = potential_delta(phi_before, phi_after, reward.gamma, reward.tau_goal);
-    out.r_fb = in.key_weight * potential_delta(psi_before, psi_after, reward.gamma, reward.tau_f);
+    out.r_goal = potential_delta(out.phi_before, out.phi_after, reward.gamma, reward.tau_goal);
+    out.r_fb =
+        in.key_weight * potential_delta(out.psi_before, out.psi_after, reward.gamma, reward.tau_f);
   }
   out.alpha = fusion_alpha(in.z_y, in.z_f, reward) * in.has_feedback;
   out.r_tilde = reward.drop ? torch::zeros_like(out.r_goal) : fuse(out.r_goal, out.r_fb, out.alpha);
@@ -104,8 +105,6 @@ SignalStats signal_stats(const ShapedInputs& in, const ShapedReward& r,
   torch::NoGradGuard no_grad;
   at::Tensor fb = in.has_feedback > 0.5;
   at::Tensor cos_goal = in.z_after.matmul(in.z_g), cos_instr = in.z_after.matmul(in.z_y);
-  at::Tensor psi_before = feedback_potential(in.z_before, in.z_f);
-  at::Tensor psi_after = feedback_potential(in.z_after, in.z_f);
   at::Tensor phi_args =
       torch::cat({goal_potential_args(in.z_before, in.z_y, in.z_g, reward.tau_goal),
                   goal_potential_args(in.z_after, in.z_y, in.z_g, reward.tau_goal)});
@@ -113,17 +112,16 @@ SignalStats signal_stats(const ShapedInputs& in, const ShapedReward& r,
   SignalStats s{};
   s.cos_goal_mean = mean_of(cos_goal), s.cos_goal_std = std_of(cos_goal);
   s.cos_instr_mean = mean_of(cos_instr), s.cos_instr_std = std_of(cos_instr);
-  s.psi_mean = mean_of(psi_after.masked_select(fb)),
-  s.psi_std = std_of(psi_after.masked_select(fb));
+  s.psi_mean = mean_of(r.psi_after.masked_select(fb)),
+  s.psi_std = std_of(r.psi_after.masked_select(fb));
   s.phi_saturated = saturated(phi_args);
   s.r_goal_saturated = s.r_fb_saturated = kNotReported;
   if (!reward.absolute) {
-    at::Tensor phi_before = goal_potential(in.z_before, in.z_y, in.z_g, reward.tau_goal);
-    at::Tensor phi_after = goal_potential(in.z_after, in.z_y, in.z_g, reward.tau_goal);
     s.r_goal_saturated =
-        saturated(potential_delta_arg(phi_before, phi_after, reward.gamma, reward.tau_goal));
-    s.r_fb_saturated = saturated(
-        potential_delta_arg(psi_before, psi_after, reward.gamma, reward.tau_f).masked_select(fb));
+        saturated(potential_delta_arg(r.phi_before, r.phi_after, reward.gamma, reward.tau_goal));
+    s.r_fb_saturated =
+        saturated(potential_delta_arg(r.psi_before, r.psi_after, reward.gamma, reward.tau_f)
+                      .masked_select(fb));
   }
   s.r_goal_std = std_of(r.r_goal), s.r_fb_std = std_of(r.r_fb.masked_select(fb));
   s.shaping_mean = mean_of(shaping), s.shaping_std = std_of(shaping);

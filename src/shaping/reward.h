@@ -55,6 +55,8 @@ struct ShapedReward {
   at::Tensor r_fb;     // (B)
   at::Tensor alpha;    // (B)
   at::Tensor r_tilde;  // (B)
+  // (B) the potentials phi and psi of the frames before and after the action, for statistics
+  at::Tensor phi_before, phi_after, psi_before, psi_after;
   double progress = 0;
   double rho = 0;
 };
