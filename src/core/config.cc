@@ -99,16 +99,20 @@ void ConfigFieldCollector::number(const char* key, Number& field, const char* do
                      bounds,
                      {},
                      [&field, full, bounds](std::string_view v) {
-                       double value = 0;
+                       // integers stay integers: a double would round those above 2^53
+                       Number value{};
+                       double checked = 0;
                        if constexpr (integral) {
-                         value = static_cast<double>(parse_int<Number>(full, trim(v)));
+                         value = parse_int<Number>(full, trim(v));
+                         checked = static_cast<double>(value);
                        } else {
-                         value = parse_double(full, trim(v));
+                         checked = parse_double(full, trim(v));
+                         value = static_cast<Number>(checked);
                        }
-                       if (!bounds.contains(value)) {
+                       if (!bounds.contains(checked)) {
                          fail("config key '{}': {} must be {}", full, trim(v), bounds.text());
                        }
-                       field = static_cast<Number>(value);
+                       field = value;
                      },
                      [&field] {
                        if constexpr (integral) {

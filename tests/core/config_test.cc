@@ -151,6 +151,8 @@ TEST(ConfigTest, ValuesOutsideAKeysRangeAreRefusedWhereverTheyAreSet) {
   EXPECT_EQ(error("tau=1.5"), "config key 'tau': 1.5 must be in [0, 1]");
   EXPECT_NE(error("seed=99999999999999999999").find("out of range"), std::string::npos);
   EXPECT_EQ(error("tau=1"), "");
+  EXPECT_EQ(error("seed=2147483647"), "");
+  EXPECT_EQ(c.seed, 2147483647);
   EXPECT_EQ(c.tau, 1.0f);
   auto fields = config_fields(c);
   EXPECT_THROW(apply_toml_text(fields, "[inner]\nbatch = -3\n", "bad.toml"), Error);

@@ -71,6 +71,13 @@ TEST(RunConfig, EveryNumericKeyDeclaresItsRange) {
   }
 }
 
+// A range check must not round an integer: seeds above 2^53 stay exact.
+TEST(RunConfig, LargeIntegersKeepEveryDigit) {
+  RunConfig c;
+  configure(c, "", {"env.seed=9007199254740993"});
+  EXPECT_EQ(c.env.seed, int64_t{9007199254740993});
+}
+
 TEST(RunConfig, ValuesThatUsedToAbortAreRefusedNamingTheKey) {
   for (const char* set :
        {"sac.actor_lr=-0.1", "sac.critic_lr=-0.1", "sac.alpha_lr=0", "shaping.heads.lr=-0.1",
