@@ -54,6 +54,9 @@ Command reflect_command() {
                            "http.api_key_env=OPENAI_API_KEY, critic.noise=0.2");
             return [o]() -> nlohmann::json {
               apply_overrides(o->reflect.feedback, o->sets);
+              o->reflect.on_attempt = [](const std::string& line) {
+                std::cerr << "reflect: " << line << std::endl;  // as it happens
+              };
               feedback::Delivery d = feedback::reflect_episode(o->reflect);
               print(d);
               const auto& p = d.result.provenance;

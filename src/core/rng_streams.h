@@ -18,12 +18,13 @@ enum class RngStream : uint64_t {
   kLoop = 4,         // the training loop: episode seeds, warm-up actions, batches, relay noise
   kMethod = 11,      // the shaping method (heads, stores, relay schedule, key frames)
   kFeedback = 12,    // the reflection backend
+  kProbe = 13,       // the reward probe: episode seeds, epsilon draws, its random reference
 };
 
 // Every stream, for the test that no two share a number.
 constexpr RngStream kAllRngStreams[] = {
-    RngStream::kEnvironment, RngStream::kSac,    RngStream::kEval,    RngStream::kPlainAgent,
-    RngStream::kLoop,        RngStream::kMethod, RngStream::kFeedback};
+    RngStream::kEnvironment, RngStream::kSac,    RngStream::kEval,     RngStream::kPlainAgent,
+    RngStream::kLoop,        RngStream::kMethod, RngStream::kFeedback, RngStream::kProbe};
 
 inline Rng stream_rng(int64_t run_seed, RngStream stream) {
   return Rng::derive(static_cast<uint64_t>(run_seed), static_cast<uint64_t>(stream));

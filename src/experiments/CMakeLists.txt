@@ -1,5 +1,5 @@
 add_library(lagea_experiments agents.cc evaluate.cc feedback_channel.cc frame_encoder.cc launch.cc
-            method_runner.cc plot.cc progress.cc relay_agent.cc run_config.cc run_dir.cc
+            method_runner.cc plot.cc probe_pipeline.cc probe_scores.cc progress.cc relay_agent.cc reward_probe.cc reward_probe_report.cc run_config.cc run_dir.cc
             run_logs.cc side_thread.cc stop_signals.cc sweep.cc train_env.cc trainer.cc
             trainer_state.cc)
 target_link_libraries(lagea_experiments PUBLIC lagea_learn lagea_env lagea_shaping lagea_encoders

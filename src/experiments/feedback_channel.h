@@ -93,6 +93,9 @@ class FeedbackChannel {
   void counts(std::span<double> out) const;
   const Counts& totals() const { return counts_; }
 
+  // Whether record() renders frames from the environment (a VLM backend) or reads only the
+  // privileged state (the built-in critic).
+  bool renders_frames() const { return vlm_frames_; }
   void reset();  // an episode starts
   // After every env step: its privileged state (and for a VLM, at sampled steps, a frame).
   void record(TrainEnv& env, const env::StepInfo& info);

@@ -16,6 +16,11 @@ at::Tensor view(const std::vector<float>& values, std::vector<int64_t> shape) {
   return torch::from_blob(const_cast<float*>(values.data()), shape, torch::kFloat);
 }
 
+std::vector<double> doubles(const at::Tensor& t) {
+  at::Tensor d = t.detach().contiguous().to(torch::kDouble);
+  return {d.data_ptr<double>(), d.data_ptr<double>() + d.numel()};
+}
+
 }  // namespace
 
 MethodRunner::MethodRunner(const RunConfig& c, const TrainEnv& env, const FrameEncoder* frames)
@@ -98,6 +103,19 @@ shaping::Batch MethodRunner::tensors(const learn::Batch& batch) const {
   // a row's feedback is all zeros until its episode's reflection arrived
   b.has_feedback = (b.feedback_emb.abs().sum(1) > 0).to(torch::kFloat);
   return b;
+}
+
+MethodRunner::RewardTerms MethodRunner::reward_terms(const learn::Batch& batch, int64_t step) {
+  wait();
+  shaping::Batch b = tensors(batch);
+  shaping::UpdateResult r = method_->begin_update(b, step);  // r.train is dropped: no head step
+  RewardTerms out;
+  out.terms.emplace_back("shaping", doubles(r.reward - b.r_task));
+  for (const auto& [name, term] : r.terms) out.terms.emplace_back(name, doubles(term));
+  for (size_t i = 0; i < columns().size(); ++i) {
+    if (!std::isnan(r.stats.values()[i])) out.stats.emplace_back(columns()[i], r.stats.values()[i]);
+  }
+  return out;
 }
 
 void MethodRunner::save(learn::ArchiveWriter& out) const {

@@ -9,6 +9,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "encoders/embedding_cache.h"
@@ -45,6 +46,15 @@ class MethodRunner {
   void finish(std::span<double> stats);
   // Waits for the head training, if any runs (before its batch goes away).
   void wait();
+
+  // The reward probe's view of a batch, without training the heads: per row "shaping" (the
+  // reward minus the task reward: what the method adds), then the method's named terms; and the
+  // batch's statistics, (column, value) for each column this batch reports.
+  struct RewardTerms {
+    std::vector<std::pair<std::string, std::vector<double>>> terms;
+    std::vector<std::pair<std::string, double>> stats;
+  };
+  RewardTerms reward_terms(const learn::Batch& batch, int64_t step);
 
   void save(learn::ArchiveWriter& out) const;
   void restore(const learn::ArchiveReader& in);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -27,10 +28,23 @@ struct FeedbackResult {
 
 class Backend {
  public:
+  using AttemptLog = std::function<void(const std::string& line)>;
+
   virtual ~Backend() = default;
   // Thread-safe. Server and model failures come back as a failed result, never as exceptions.
   virtual FeedbackResult reflect(const EpisodeRecord& record, const std::string& history_digest,
                                  uint64_t episode) const = 0;
+  // A line per model call and its outcome (`lagea reflect` prints them: a slow server is not
+  // silence); set before the first reflect(). Backends without calls say nothing.
+  void set_attempt_log(AttemptLog log) { attempt_log_ = std::move(log); }
+
+ protected:
+  void log_attempt(const std::string& line) const {
+    if (attempt_log_) attempt_log_(line);
+  }
+
+ private:
+  AttemptLog attempt_log_;
 };
 
 std::unique_ptr<Backend> make_builtin_backend(const FeedbackConfig& config, uint64_t seed);

@@ -22,6 +22,7 @@ struct FeedbackConfig {
   int max_tokens = 2048;
   bool json_schema = true;
   bool retry_with_errors = true;
+  int64_t max_reply_bytes = 64 << 10;
   int concurrency = 1;
   int queue_capacity = 4;
   double submit_timeout_s = 0.0;
@@ -52,7 +53,12 @@ struct FeedbackConfig {
     v("temperature", temperature, "sampling temperature (reference: 0.5)", within(0, 2));
     v("max_tokens", max_tokens, "generation limit (reference: 2048)", at_least(1));
     v("json_schema", json_schema, "send response_format json_schema (constrained decoding)");
-    v("retry_with_errors", retry_with_errors, "tell the model its violations when retrying");
+    v("retry_with_errors", retry_with_errors,
+      "a retry is the original request plus a short note of the last reply's violations");
+    v("max_reply_bytes", max_reply_bytes,
+      "a longer reply is a violation, neither parsed nor sent back: a reflection is ~1 KB and "
+      "max_tokens 2048 about 8 KB",
+      at_least(1));
     v("concurrency", concurrency, "worker threads making VLM calls", within(1, 64));
     v("queue_capacity", queue_capacity, "episodes waiting for feedback before submit waits",
       at_least(1));

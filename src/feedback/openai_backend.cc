@@ -1,7 +1,8 @@
 // The "openai:<URL>" backend: an OpenAI-compatible /chat/completions server (llama.cpp server,
 // vLLM, Ollama) sees the prompt and the frames as base64 PNG data URLs and answers under
 // response_format json_schema. Each reply is validated; a violation is retried up to
-// max_attempts within budget_s, then the episode has no feedback. An outcome that contradicts
+// max_attempts within budget_s (the first request plus a note of the violations), then the
+// episode has no feedback. An outcome that contradicts
 // the observed one is repaired (on_contradiction = repair) instead of retried.
 #include <fmt/format.h>
 
@@ -66,7 +67,8 @@ class OpenAiBackend final : public Backend {
     out.provenance = {source_, config_.model, config_.mode, 0, 0, {}};
     SchemaLimits limits = limits_for(record);
     Prompt prompt = build_prompt(record, history_digest, freeform);
-    json request = base_request(prompt, limits, freeform);
+    const json first = base_request(prompt, limits, freeform);
+    json request = first;
     for (int attempt = 1; attempt <= config_.max_attempts; ++attempt) {
       if (seconds_since(start) > config_.budget_s) {
         out.failure = fmt::format("gave up after {:.1f} s (budget_s {}) and {} attempt(s)",
@@ -74,9 +76,15 @@ class OpenAiBackend final : public Backend {
         break;
       }
       out.provenance.attempts = attempt;
+      log_attempt(fmt::format(
+          "attempt {}/{}: asking {} ({:.0f} s so far; a reply may take up to {:g} s, x{} on "
+          "transport errors)",
+          attempt, config_.max_attempts, source_, seconds_since(start), config_.http.read_timeout_s,
+          config_.http.max_attempts));
       net::HttpResponse http = client_.post_json_ordered("/chat/completions", request);
       if (!http.ok()) {
         out.failure = http.error;  // the client already retried transport failures
+        log_attempt(fmt::format("attempt {}: {}", attempt, out.failure));
         break;
       }
       std::vector<Violation> violations;
@@ -85,6 +93,10 @@ class OpenAiBackend final : public Backend {
       if (!text) {
         violations.push_back({ViolationKind::not_object, "",
                               "server reply has no choices[0].message.content string"});
+      } else if (static_cast<int64_t>(text->size()) > config_.max_reply_bytes) {
+        violations.push_back({ViolationKind::too_long, "",
+                              fmt::format("reply of {} bytes exceeds feedback.max_reply_bytes {}",
+                                          text->size(), config_.max_reply_bytes)});
       } else if (freeform) {
         if (text->find_first_not_of(" \t\r\n") != std::string::npos) {
           out.free_text = *text;
@@ -104,8 +116,12 @@ class OpenAiBackend final : public Backend {
         out.provenance.validation_errors.push_back(
             fmt::format("attempt {}: {}", attempt, v.to_string()));
       }
-      if (config_.retry_with_errors && text && attempt < config_.max_attempts) {
-        request["messages"].push_back({{"role", "assistant"}, {"content", *text}});
+      log_attempt(fmt::format("attempt {}: rejected after {:.1f} s, {} violation(s){}", attempt,
+                              seconds_since(start), violations.size(),
+                              violations.empty() ? "" : ", first " + violations[0].to_string()));
+      // the first request and a capped note: retries never grow with the replies
+      if (config_.retry_with_errors && attempt < config_.max_attempts) {
+        request = first;
         request["messages"].push_back({{"role", "user"}, {"content", retry_text(violations)}});
       }
     }

@@ -70,7 +70,14 @@ Prompt build_prompt(const EpisodeRecord& record, const std::string& history_dige
 
 std::string retry_text(const std::vector<Violation>& violations) {
   std::string lines;
-  for (const auto& v : violations) lines += "- " + v.to_string() + "\n";
+  for (size_t i = 0; i < violations.size(); ++i) {
+    std::string line = "- " + violations[i].to_string() + "\n";
+    if (lines.size() + line.size() > kRetryNoteBytes) {
+      lines += fmt::format("- ({} more)\n", violations.size() - i);
+      break;
+    }
+    lines += line;
+  }
   return fmt::format(fmt::runtime(text::kRetry), arg("violations", lines));
 }
 

@@ -28,7 +28,9 @@ SchemaLimits limits_for(const EpisodeRecord& record);
 
 Prompt build_prompt(const EpisodeRecord& record, const std::string& history_digest, bool freeform);
 
-// The user text that asks for a corrected reply after `violations`.
+// The user text that asks for a corrected reply after `violations`, listing them up to
+// kRetryNoteBytes (a violation may quote the reply: the note stays short whatever it was).
+constexpr size_t kRetryNoteBytes = 1000;
 std::string retry_text(const std::vector<Violation>& violations);
 
 }  // namespace lagea::feedback

@@ -17,6 +17,7 @@ Delivery reflect_episode(const ReflectOptions& o) {
   }
   auto seed = static_cast<uint64_t>(o.env.seed);
   auto backend = make_backend(o.feedback, seed);  // fails early on a bad spec, before the episode
+  backend->set_attempt_log(o.on_attempt);
   env::Environment environment(o.env);
   // the built-in critic never renders, so check the camera anyway: a typo is refused, not unused
   const auto& cameras = environment.family().cameras;

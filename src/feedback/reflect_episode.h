@@ -6,6 +6,7 @@
 
 #include "env/environment.h"
 #include "feedback/async_feedback.h"
+#include "feedback/backend.h"
 #include "feedback/config.h"
 
 namespace lagea::feedback {
@@ -16,6 +17,7 @@ struct ReflectOptions {
   std::string camera;             // "": the family's default (Meta-World: corner2, LaGEA's)
   int frame_size = 256;           // frames sent to a VLM (reference resolution)
   FeedbackConfig feedback;
+  Backend::AttemptLog on_attempt;  // a line per model call (none: quiet)
 };
 
 // Frames are rendered only for a VLM backend (the built-in critic reads state). Throws

@@ -109,26 +109,35 @@ int64_t ReplayBuffer::add(const Transition& t) {
 
 void ReplayBuffer::sample(Rng& rng, Batch& b) const {
   LAGEA_CHECK(size_ > 0);
+  for (int i = 0; i < b.size; ++i) copy_row(rng.integer(0, size_ - 1), i, b);
+}
+
+void ReplayBuffer::gather(std::span<const int64_t> rows, Batch& b) const {
+  LAGEA_CHECK(static_cast<int64_t>(rows.size()) == b.size);
+  for (int i = 0; i < b.size; ++i) {
+    LAGEA_CHECK(rows[i] >= 0 && rows[i] < size_);
+    copy_row(rows[i], i, b);
+  }
+}
+
+void ReplayBuffer::copy_row(int64_t row, int i, Batch& b) const {
   auto copy = [](std::vector<float>& dst, int i, const float* src, int width) {
     if (width > 0) std::memcpy(dst.data() + size_t(i) * width, src, sizeof(float) * width);
   };
-  for (int i = 0; i < b.size; ++i) {
-    int64_t row = rng.integer(0, size_ - 1);
-    const float* r = at(row);
-    b.rows[i] = row;
-    copy(b.obs, i, r + obs_, layout_.obs_dim);
-    copy(b.action, i, r + action_, layout_.action_dim);
-    b.reward[i] = r[reward_];
-    copy(b.next_obs, i, r + next_obs_, layout_.obs_dim);
-    b.terminated[i] = r[terminated_];
-    b.success[i] = r[success_];
-    b.key_weight[i] = r[key_weight_];
-    b.episode[i] = r[episode_];
-    b.step[i] = r[step_];
-    copy(b.frame_before, i, r + frame_before_, layout_.frame_dim);
-    copy(b.frame_after, i, r + frame_after_, layout_.frame_dim);
-    copy(b.feedback, i, r + feedback_, layout_.feedback_dim);
-  }
+  const float* r = at(row);
+  b.rows[i] = row;
+  copy(b.obs, i, r + obs_, layout_.obs_dim);
+  copy(b.action, i, r + action_, layout_.action_dim);
+  b.reward[i] = r[reward_];
+  copy(b.next_obs, i, r + next_obs_, layout_.obs_dim);
+  b.terminated[i] = r[terminated_];
+  b.success[i] = r[success_];
+  b.key_weight[i] = r[key_weight_];
+  b.episode[i] = r[episode_];
+  b.step[i] = r[step_];
+  copy(b.frame_before, i, r + frame_before_, layout_.frame_dim);
+  copy(b.frame_after, i, r + frame_after_, layout_.frame_dim);
+  copy(b.feedback, i, r + feedback_, layout_.feedback_dim);
 }
 
 int64_t ReplayBuffer::write_feedback(int64_t episode, int64_t first_row,

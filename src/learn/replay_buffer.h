@@ -78,6 +78,8 @@ class ReplayBuffer {
   int64_t add(const Transition& t);
   // Uniform sample with replacement; needs size() > 0.
   void sample(Rng& rng, Batch& batch) const;
+  // The given rows (batch.size of them, each < size()) in order, e.g. one episode's.
+  void gather(std::span<const int64_t> rows, Batch& batch) const;
 
   // Writes an episode's feedback embedding and per-step key-frame weights into its rows, which
   // start at `first_row` and follow in ring order. Rows since overwritten by a newer episode are
@@ -103,6 +105,7 @@ class ReplayBuffer {
   void restore(const ArchiveReader& in);
 
  private:
+  void copy_row(int64_t row, int i, Batch& batch) const;  // into the batch's i-th sample
   const float* at(int64_t row) const { return data_.get() + row * width_; }
   float* at(int64_t row) { return data_.get() + row * width_; }
   std::span<const float> field(int64_t row, int offset, int width) const {

@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "learn/archive.h"
@@ -41,6 +42,10 @@ struct Episode {
 struct UpdateResult {
   at::Tensor reward;  // (B) reward for the critic
   Stats stats;
+  // (B) each, named: the parts of the reward the reward probe scores besides the reward itself
+  // (lagea: r_goal, r_fb and the potentials phi, psi after the action; the FuRL-style
+  // baselines: vlm_score).
+  std::vector<std::pair<std::string, at::Tensor>> terms;
   // This update's head training, still to run (empty when there is none); it adds its own
   // statistics. The reward above never depends on it, so a caller may run it while the agent
   // updates. It reads the batch, which must stay unchanged until it has run.

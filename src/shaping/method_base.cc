@@ -125,6 +125,7 @@ UpdateResult MethodBase::fuzzy_reward(const Batch& batch, const at::Tensor& scor
   LAGEA_CHECK(fuzzy_.has_value());  // declare_fuzzy_columns() in the constructor
   UpdateResult out{.stats = Stats(columns_)};
   out.reward = (batch.r_task + config_.vlm_scale * score).detach();
+  out.terms = {{"vlm_score", score.detach()}};
   out.stats.set(fuzzy_->vlm_score, score.mean().item<double>());
   // the batch spread of the score is the signal the critic can use; its mean is a bias
   out.stats.set(fuzzy_->vlm_score_std, score.std(/*unbiased=*/false).item<double>());

@@ -1,4 +1,5 @@
-add_executable(experiments_tests progress_test.cc run_config_test.cc sweep_test.cc trainer_test.cc)
+add_executable(experiments_tests probe_scores_test.cc progress_test.cc run_config_test.cc sweep_test.cc
+                                 trainer_test.cc)
 target_link_libraries(experiments_tests PRIVATE lagea_experiments GTest::gtest_main)
 target_include_directories(experiments_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/learn)
 lagea_gtests(experiments_tests)
@@ -8,3 +9,8 @@ lagea_gtests(experiments_tests)
 add_executable(pipeline_tests pipeline_test.cc toy_method.cc toy_method_test.cc)
 target_link_libraries(pipeline_tests PRIVATE lagea_experiments lagea_net_testing GTest::gtest_main)
 lagea_gtests(pipeline_tests)
+
+# the reward probe on a real task, tiny budget
+add_executable(reward_probe_tests reward_probe_test.cc)
+target_link_libraries(reward_probe_tests PRIVATE lagea_experiments GTest::gtest_main)
+lagea_gtests(reward_probe_tests)

@@ -176,12 +176,14 @@ TEST(AsyncFeedback, CallbackAndLogSeeEveryDelivery) {
   std::atomic<int> calls = 0;
   {
     FeedbackLog log(path.string());
-    AsyncFeedback feedback(std::make_shared<FakeBackend>(0.0, true), config(2),
+    // a full queue waits for room (5 episodes, 4 places): on a busy machine the workers may not
+    // have taken one yet, and a drop is another test's subject
+    AsyncFeedback feedback(std::make_shared<FakeBackend>(0.0, true), config(2, 4, 5.0),
                            [&](const Delivery& d) {
                              ++calls;
                              log.write(d);
                            });
-    for (uint64_t e = 0; e < 5; ++e) feedback.submit(e, testing::pick_place());
+    for (uint64_t e = 0; e < 5; ++e) ASSERT_TRUE(feedback.submit(e, testing::pick_place()));
     ASSERT_TRUE(feedback.wait_idle(5));
   }
   EXPECT_EQ(calls, 5);

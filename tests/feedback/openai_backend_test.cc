@@ -95,11 +95,62 @@ TEST(OpenAiBackend, InvalidJsonIsRetriedWithTheErrors) {
   EXPECT_EQ(r.provenance.attempts, 2);
   ASSERT_EQ(r.provenance.validation_errors.size(), 1u);
   EXPECT_NE(r.provenance.validation_errors[0].find("not JSON"), std::string::npos);
+  // the retry is the first request plus a note of the violations, not the rejected reply
+  json first = json::parse(server->requests()[0].body);
   json second = json::parse(server->requests()[1].body);
   auto& messages = second["messages"];
-  ASSERT_EQ(messages.size(), 4u);
-  EXPECT_EQ(messages[2]["content"], "Sure! The robot failed.");
-  EXPECT_NE(messages[3]["content"].get<std::string>().find("rejected"), std::string::npos);
+  ASSERT_EQ(messages.size(), 3u);
+  EXPECT_EQ(messages[0], first["messages"][0]);
+  EXPECT_EQ(messages[1], first["messages"][1]);
+  EXPECT_EQ(messages[2]["role"], "user");
+  EXPECT_NE(messages[2]["content"].get<std::string>().find("rejected"), std::string::npos);
+  EXPECT_EQ(second.dump().find("Sure! The robot"), std::string::npos);
+}
+
+// A 5 MB reply once made every retry resend every earlier reply (0.36 to 45 MB over 10
+// attempts); now a reply over max_reply_bytes is a counted violation and retries stay the size
+// of the first request plus a note of at most kRetryNoteBytes.
+TEST(OpenAiBackend, RetriesDoNotGrowWithHugeReplies) {
+  auto server = TestServer::sequence({{.body = chat_reply(std::string(5 << 20, '{'))}});
+  FeedbackConfig c = fast_config();
+  c.max_attempts = 4;
+  FeedbackResult r = reflect(*server, c);
+  EXPECT_FALSE(r.ok());
+  ASSERT_EQ(server->request_count(), 4);
+  ASSERT_GE(r.provenance.validation_errors.size(), 4u);
+  EXPECT_NE(r.provenance.validation_errors[0].find("exceeds feedback.max_reply_bytes"),
+            std::string::npos)
+      << r.provenance.validation_errors[0];
+  auto requests = server->requests();
+  size_t first = requests[0].body.size();
+  for (size_t i = 1; i < requests.size(); ++i) {
+    EXPECT_EQ(requests[i].body.size(), requests[1].body.size()) << "attempt " << i + 1;
+    EXPECT_LE(requests[i].body.size(), first + kRetryNoteBytes + 200) << "attempt " << i + 1;
+  }
+}
+
+// `lagea reflect` once sat silent for 608 s on a hung server: each call and its outcome is a line.
+TEST(OpenAiBackend, EveryAttemptIsLoggedAsItHappens) {
+  auto server = TestServer::sequence(
+      {{.body = chat_reply("not json")}, {.body = chat_reply(valid_reply().dump())}});
+  auto backend = make_openai_backend(server->url() + "/v1", fast_config());
+  std::vector<std::string> lines;
+  backend->set_attempt_log([&](const std::string& line) { lines.push_back(line); });
+  ASSERT_TRUE(backend->reflect(record_with_frames(), "none yet.", 0).ok());
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_NE(lines[0].find("attempt 1/10: asking openai:"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[0].find("up to 1 s"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[1].find("attempt 1: rejected"), std::string::npos) << lines[1];
+  EXPECT_NE(lines[2].find("attempt 2/10"), std::string::npos) << lines[2];
+}
+
+TEST(Prompt, RetryNoteIsCappedWhateverTheViolationsQuote) {
+  std::vector<Violation> many(50, {ViolationKind::unknown_code, "/primary_error/code",
+                                   "unknown code '" + std::string(300, 'x') + "'"});
+  std::string note = retry_text(many);
+  EXPECT_LE(note.size(), kRetryNoteBytes + 200);
+  EXPECT_NE(note.find("more)"), std::string::npos);
+  EXPECT_NE(note.find("rejected"), std::string::npos);
 }
 
 TEST(OpenAiBackend, EachViolationUntilAttemptsRunOutIsNoFeedback) {

@@ -51,6 +51,21 @@ TEST(ReplayBuffer, SampleReturnsStoredRowsIntact) {
   EXPECT_EQ(seen.size(), 6u);  // 32 uniform draws over 6 rows miss one with p < 0.03
 }
 
+TEST(ReplayBuffer, GatherCopiesTheGivenRowsInOrder) {
+  ReplayBuffer buffer(kLayout, 10);
+  for (int i = 0; i < 6; ++i) add_tagged(buffer, float(i), i / 3, i % 3);
+  Batch batch(kLayout, 3);
+  std::vector<int64_t> rows = {4, 0, 4};
+  buffer.gather(rows, batch);
+  for (int i = 0; i < 3; ++i) {
+    float v = float(rows[i]);
+    EXPECT_EQ(batch.rows[i], rows[i]);
+    EXPECT_EQ(batch.obs[3 * i], v);
+    EXPECT_EQ(batch.frame_after[4 * i + 1], v + 3);
+    EXPECT_EQ(batch.episode[i], float(rows[i] / 3));
+  }
+}
+
 // Sizes the machine cannot hold are refused with the number before anything is allocated (they
 // used to end in an out-of-memory abort).
 TEST(ReplayBuffer, SizesBeyondTheMachinesMemoryAreRefusedUpFront) {
