@@ -1,9 +1,19 @@
 #!/usr/bin/env bash
 # Installs lagea's Debian 12 dependencies, builds it in Release mode, and (unless --build-only)
-# runs the main job on the built-in defaults.
-#   bash scripts/setup.sh [--build-only]
+# runs the main job on the built-in defaults. --with-slurm also installs Slurm and munge, which
+# the Slurm launcher's test starts as a single-node cluster (tests/cli/slurm_sweep_test.sh; CI).
+#   bash scripts/setup.sh [--build-only] [--with-slurm]
 set -euo pipefail
 cd "$(dirname "$0")/.."
+build_only=0
+with_slurm=0
+for arg in "$@"; do
+  case $arg in
+    --build-only) build_only=1 ;;
+    --with-slurm) with_slurm=1 ;;
+    *) echo "setup.sh: unknown option $arg (expected --build-only, --with-slurm)" >&2; exit 2 ;;
+  esac
+done
 
 packages=(
   build-essential cmake pkg-config ccache git
@@ -14,6 +24,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev zlib1g-dev
   clang libclang-rt-14-dev clang-format-14
 )
+if [ "$with_slurm" -eq 1 ]; then packages+=(slurm-wlm munge); fi
 sudo=""
 [ "$(id -u)" -ne 0 ] && sudo="sudo"
 missing=()
@@ -38,7 +49,7 @@ echo "== building (Release) in build/"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$(nproc)"
 
-if [ "${1:-}" = "--build-only" ]; then exit 0; fi
+if [ "$build_only" -eq 1 ]; then exit 0; fi
 
 echo "== main job on the built-in defaults"
 bash scripts/main_job.sh

@@ -1,6 +1,6 @@
 // lagea: the command-line entry point. It only parses flags and calls library code.
-// Exit status: 0 done; 2 an error (one line on stderr); 3 interrupted by SIGINT/SIGTERM after
-// writing the checkpoint (`--resume` continues); CLI11's own codes for bad flags.
+// Exit status: 0 done; 2 an error (one line on stderr); 3 interrupted by SIGINT/SIGTERM/SIGUSR1
+// after writing the checkpoint (`--resume` continues); CLI11's own codes for bad flags.
 #include <fmt/format.h>
 
 #include <algorithm>

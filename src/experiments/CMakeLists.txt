@@ -1,6 +1,7 @@
 add_library(lagea_experiments agents.cc evaluate.cc feedback_channel.cc frame_encoder.cc launch.cc
             method_runner.cc plot.cc progress.cc relay_agent.cc run_config.cc run_dir.cc
-            run_logs.cc side_thread.cc stop_signals.cc sweep.cc train_env.cc trainer.cc
-            trainer_state.cc)
+            run_logs.cc side_thread.cc slurm.cc stop_signals.cc subprocess.cc sweep.cc sweep_plan_file.cc
+            sweep_status.cc train_env.cc trainer.cc
+            trainer_state.cc where_ran.cc)
 target_link_libraries(lagea_experiments PUBLIC lagea_learn lagea_env lagea_shaping lagea_encoders
                       lagea_feedback nlohmann_json::nlohmann_json PRIVATE ${TORCH_LIBRARIES})

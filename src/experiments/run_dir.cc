@@ -64,6 +64,14 @@ RunDirLock::~RunDirLock() {
   if (fd_ >= 0) ::close(fd_);  // closing releases the flock
 }
 
+bool run_dir_in_use(const RunDir& dir) {
+  int fd = ::open(dir.lock().c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;  // never trained
+  bool held = ::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  ::close(fd);  // releases the probe's lock, if it got it
+  return held;
+}
+
 CsvLog::CsvLog(fs::path path, const std::vector<std::string>& header, int64_t resume_bytes)
     : path_(std::move(path)), columns_(static_cast<int>(header.size())) {
   if (resume_bytes >= 0) {

@@ -3,6 +3,7 @@
 //   eval.csv      one row per evaluation           summary.json the run's outcome
 //   curve.png     learning curve                   checkpoints/latest.ckpt
 //   feedback.jsonl one line per reflection           .lock        held by the process training it
+//   where.jsonl   one line per session: host, Slurm ids (where_ran.h)
 #pragma once
 
 #include <cstdint>
@@ -25,6 +26,7 @@ struct RunDir {
   std::filesystem::path latest_checkpoint() const { return checkpoints() / "latest.ckpt"; }
   std::filesystem::path feedback() const { return root / "feedback.jsonl"; }
   std::filesystem::path lock() const { return root / ".lock"; }
+  std::filesystem::path where() const { return root / "where.jsonl"; }
 };
 
 // An exclusive flock on a run directory's .lock for the life of the object, so two processes
@@ -42,6 +44,9 @@ class RunDirLock {
  private:
   int fd_ = -1;
 };
+
+// Whether a process holds the run directory's RunDirLock now (the run is training).
+bool run_dir_in_use(const RunDir& dir);
 
 // "runs/<task>__<method>__<seed>__<YYYYmmdd-HHMMSS>", the CleanRL naming.
 std::string default_run_name(const std::string& task, const std::string& method, int64_t seed);

@@ -20,11 +20,14 @@ StopSignals::StopSignals() : alt_stack_(kAltStackBytes) {
   ::sigemptyset(&stop.sa_mask);
   ::sigaction(SIGINT, &stop, &old_int_);
   ::sigaction(SIGTERM, &stop, &old_term_);
+  ::sigaction(SIGUSR1, &stop,
+              &old_usr1_);  // sbatch --signal=B:USR1@<s>, passed on by the batch script
 }
 
 StopSignals::~StopSignals() {
   ::sigaction(SIGINT, &old_int_, nullptr);
   ::sigaction(SIGTERM, &old_term_, nullptr);
+  ::sigaction(SIGUSR1, &old_usr1_, nullptr);
   ::sigaltstack(&old_stack_, nullptr);
 }
 

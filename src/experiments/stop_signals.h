@@ -1,5 +1,6 @@
-// A stop request from SIGINT/SIGTERM, for the long loops (training, the sweep): the loop polls
-// it, checkpoints and returns instead of dying mid-write.
+// A stop request from SIGINT/SIGTERM/SIGUSR1 (Slurm's warning before a time limit), for the long
+// loops (training, the sweep): the loop polls it, checkpoints and returns instead of dying
+// mid-write.
 #pragma once
 
 #include <csignal>
@@ -8,9 +9,9 @@
 
 namespace lagea::experiments {
 
-// While one exists, SIGINT and SIGTERM only set the flag; the old handlers come back after.
-// Installed without SA_RESTART, so a blocking waitpid() returns EINTR and its caller can act.
-// The handler runs on an alternate stack of the constructing thread (the one kill(pid) reaches
+// While one exists, SIGINT, SIGTERM and SIGUSR1 only set the flag; the old handlers come back
+// after. Installed without SA_RESTART, so a blocking waitpid() returns EINTR and its caller can
+// act. The handler runs on an alternate stack of the constructing thread (the one kill(pid) reaches
 // first): library kernels on that thread may keep data below the stack pointer, beyond the ABI's
 // red zone, and a signal frame pushed there corrupted the heap in about 1 of 5 Ctrl-Cs during a
 // SAC update (seen: glibc "corrupted size vs. prev_size" in 5 of 24 tries; 0 of 24 with the
@@ -28,7 +29,7 @@ class StopSignals {
   static constexpr size_t kAltStackBytes = 64 << 10;
   std::vector<char> alt_stack_;
   stack_t old_stack_ = {};
-  struct sigaction old_int_ = {}, old_term_ = {};
+  struct sigaction old_int_ = {}, old_term_ = {}, old_usr1_ = {};
 };
 
 }  // namespace lagea::experiments

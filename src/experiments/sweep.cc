@@ -19,6 +19,8 @@
 #include "experiments/run_config.h"
 #include "experiments/run_dir.h"
 #include "experiments/stop_signals.h"
+#include "experiments/subprocess.h"
+#include "experiments/sweep_plan_file.h"
 #include "shaping/methods.h"
 #include "tasks/registry.h"
 
@@ -28,9 +30,7 @@ namespace lagea::experiments {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-void check_plan(const SweepPlan& p) {
+void check_sweep_plan(const SweepPlan& p) {
   if (p.methods.empty() || p.tasks.empty() || p.seeds.empty()) {
     fail("a sweep needs at least one method, task and seed");
   }
@@ -49,6 +49,8 @@ void check_plan(const SweepPlan& p) {
   configure(config, "", p.sets);  // a bad --set fails here, not in every run
 }
 
+namespace {
+
 // summary.json of a run, or null when there is none yet.
 nlohmann::json read_summary(const fs::path& dir) {
   RunDir run{dir};
@@ -56,12 +58,14 @@ nlohmann::json read_summary(const fs::path& dir) {
   return nlohmann::json::parse(read_file(run.summary()));
 }
 
-bool finished(const SweepRun& r) {
+}  // namespace
+
+bool run_finished(const SweepRun& r) {
   auto s = read_summary(r.dir);
   return !s.is_null() && !s.value("interrupted", true);
 }
 
-std::vector<std::string> child_args(const SweepPlan& p, const SweepRun& r) {
+std::vector<std::string> train_args(const SweepPlan& p, const SweepRun& r) {
   std::vector<std::string> args = {p.program, "train"};
   if (fs::exists(RunDir{r.dir}.latest_checkpoint())) {
     args.insert(args.end(), {"--resume", r.dir.string()});
@@ -77,15 +81,15 @@ std::vector<std::string> child_args(const SweepPlan& p, const SweepRun& r) {
   return args;
 }
 
+namespace {
+
 // Starts `lagea train ...` with stdout and stderr appended to <dir>.log.
 pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
   posix_spawn_file_actions_t files;
   posix_spawn_file_actions_init(&files);
   posix_spawn_file_actions_addopen(&files, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
   posix_spawn_file_actions_adddup2(&files, 1, 2);
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
+  std::vector<char*> argv = exec_argv(args);
   pid_t pid = 0;
   int rc = posix_spawn(&pid, args[0].c_str(), &files, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&files);
@@ -136,12 +140,12 @@ std::vector<SweepRun> sweep_runs(const SweepPlan& plan) {
 }
 
 bool run_sweep(const SweepPlan& plan, std::FILE* log) {
-  check_plan(plan);
-  fs::create_directories(plan.out);
+  check_sweep_plan(plan);
+  save_or_check_plan(plan);
   const std::vector<SweepRun> runs = sweep_runs(plan);
   std::vector<SweepRun> todo;
   for (const auto& r : runs) {
-    if (!finished(r)) todo.push_back(r);
+    if (!run_finished(r)) todo.push_back(r);
   }
   const size_t total = runs.size(), done_before = total - todo.size();
   fmt::print(log, "sweep {}: {} runs, {} finished before, {} to train, {} at a time\n",
@@ -157,7 +161,7 @@ bool run_sweep(const SweepPlan& plan, std::FILE* log) {
     while (!stop.requested() && next < todo.size() && running.size() < size_t(plan.jobs)) {
       const SweepRun& r = todo[next++];
       fs::path child_log = r.dir.string() + ".log";
-      running[spawn(child_args(plan, r), child_log)] = {r, Clock::now()};
+      running[spawn(train_args(plan, r), child_log)] = {r, Clock::now()};
       fmt::print(log, "  start   {} (log {})\n", label(r), child_log.string());
       std::fflush(log);
     }
@@ -179,7 +183,7 @@ bool run_sweep(const SweepPlan& plan, std::FILE* log) {
     running.erase(it);
     double minutes = std::chrono::duration<double>(Clock::now() - start).count() / 60;
     auto summary = read_summary(run.dir);
-    bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && finished(run);
+    bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && run_finished(run);
     if (ok) ++done;
     std::string what = fmt::format("{} [{}/{}] {:.1f} min", label(run), done, total, minutes);
     if (ok) {
@@ -203,7 +207,7 @@ std::vector<SweepOutcome> collect_sweep(const SweepPlan& plan) {
   for (auto& r : sweep_runs(plan)) {
     SweepOutcome o{r};
     auto s = read_summary(r.dir);
-    o.finished = finished(r);
+    o.finished = run_finished(r);
     if (o.finished) {
       o.success = s.value("eval_success", 0.0);
       o.success_any = s.value("eval_success_any", 0.0);

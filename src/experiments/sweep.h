@@ -29,8 +29,20 @@ struct SweepRun {
   std::filesystem::path dir;
 };
 
-// One run directory per (task, method, seed), named <task>__<method>__<seed>.
+// One run directory per (task, method, seed), named <task>__<method>__<seed>, in this order
+// (a Slurm array task's index is its place in it).
 std::vector<SweepRun> sweep_runs(const SweepPlan& plan);
+
+// Throws lagea::Error for an invalid plan: no runs, an unknown method or task, a bad --set.
+void check_sweep_plan(const SweepPlan& plan);
+
+// Whether the run has a summary.json of a run that was not interrupted.
+bool run_finished(const SweepRun& run);
+
+// The `lagea train` command line of a run: --resume when it has a checkpoint, else a fresh
+// start (removing what a run that died before its first checkpoint left behind); the sweep's
+// steps and one libtorch thread either way.
+std::vector<std::string> train_args(const SweepPlan& plan, const SweepRun& run);
 
 // The outcome of one finished run, read from its summary.json.
 struct SweepOutcome {
@@ -40,7 +52,8 @@ struct SweepOutcome {
   int64_t steps = 0, first_solved_step = -1;
 };
 
-// Trains every run that is not finished, `jobs` at a time, with a line per started and finished
+// Trains every run that is not finished, `jobs` at a time (saving the plan in plan.out, or
+// refusing a directory made by another plan), with a line per started and finished
 // run on `log`. SIGINT/SIGTERM stop the children (they checkpoint) and return early, true;
 // rerunning continues. Throws lagea::Error for an invalid plan.
 bool run_sweep(const SweepPlan& plan, std::FILE* log = stdout);

@@ -18,6 +18,7 @@
 #include "experiments/run_logs.h"
 #include "experiments/stop_signals.h"
 #include "experiments/trainer_state.h"
+#include "experiments/where_ran.h"
 #include "learn/sac.h"
 
 namespace lagea::experiments {
@@ -126,6 +127,7 @@ class Trainer {
       start_episode();
     }
     resumed_from_ = state_.step;
+    record_where_ran(dir_, resumed_from_);
     StopSignals stop;  // a stop request checkpoints and returns at the next step
     session_start_ = episode_start_ = Clock::now();
     while (state_.step < config_.train.steps && !stop.requested()) step();

@@ -17,3 +17,11 @@ add_test(NAME cli.JsonFailureIsAnOkFalseObject
 add_test(NAME cli.MistypedSubcommandSuggestsTheNearest
          COMMAND sh -c "$<TARGET_FILE:lagea> trian 2>\"$0\"; rc=$?; cat \"$0\"; test $rc -eq 2 && test $(wc -l < \"$0\") -eq 1 && grep -q \"did you mean 'train'\" \"$0\""
          ${CMAKE_CURRENT_BINARY_DIR}/mistyped_subcommand.txt)
+
+# The Slurm launcher against a real single-node Slurm that the script starts and stops (skipped
+# where it cannot: not root, or slurm-wlm/munge not installed; .ci/run installs them).
+add_test(NAME cli.SlurmSweepRequeuesAPreemptedRunThatEndsAsAnUninterruptedOne
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_sweep_test.sh $<TARGET_FILE:lagea>
+                 ${CMAKE_BINARY_DIR}/test-tmp/slurm_sweep_test)
+set_tests_properties(cli.SlurmSweepRequeuesAPreemptedRunThatEndsAsAnUninterruptedOne
+                     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)

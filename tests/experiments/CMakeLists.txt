@@ -1,4 +1,5 @@
-add_executable(experiments_tests progress_test.cc run_config_test.cc sweep_test.cc trainer_test.cc)
+add_executable(experiments_tests progress_test.cc run_config_test.cc slurm_test.cc sweep_test.cc
+                                 trainer_test.cc)
 target_link_libraries(experiments_tests PRIVATE lagea_experiments GTest::gtest_main)
 target_include_directories(experiments_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/learn)
 lagea_gtests(experiments_tests)

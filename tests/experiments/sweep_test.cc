@@ -11,36 +11,12 @@
 
 #include "core/error.h"
 #include "experiments/run_dir.h"
+#include "sweep_fixtures.h"
 
 namespace lagea::experiments {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path fresh_dir(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-SweepPlan plan_in(const fs::path& out) {
-  SweepPlan p;
-  p.methods = {"sac", "lagea"};
-  p.tasks = {"reach", "door-open"};
-  p.seeds = {1, 2};
-  p.steps = 100;
-  p.out = out;
-  p.program = "/bin/false";
-  return p;
-}
-
-void write_summary(const fs::path& dir, double success, bool interrupted = false) {
-  fs::create_directories(dir);
-  std::ofstream(RunDir{dir}.summary())
-      << "{\"eval_success\": " << success << ", \"interrupted\": " << std::boolalpha << interrupted
-      << ", \"wall_s\": 1800, \"steps\": 100}";
-}
 
 TEST(Sweep, TableIsMeanAndPopulationStdOverSeeds) {
   SweepPlan p = plan_in(fresh_dir("lagea_sweep_table"));
@@ -157,29 +133,36 @@ TEST(Sweep, AFailedRunIsNotCountedAsFinished) {
 
 TEST(Sweep, RefusesABadPlan) {
   SweepPlan p = plan_in(fresh_dir("lagea_sweep_bad"));
-  auto error_of = [](SweepPlan plan) -> std::string {
-    try {
-      run_sweep(plan, stderr);
-    } catch (const Error& e) {
-      return e.what();
-    }
-    return "";
-  };
+  auto sweep_error = [](SweepPlan plan) { return error_of([&] { run_sweep(plan, stderr); }); };
   SweepPlan bad_method = p;
   bad_method.methods = {"sac", "dqn"};
-  EXPECT_NE(error_of(bad_method).find("unknown method 'dqn'"), std::string::npos);
+  EXPECT_NE(sweep_error(bad_method).find("unknown method 'dqn'"), std::string::npos);
   SweepPlan bad_task = p;
   bad_task.tasks = {"fly"};
-  EXPECT_NE(error_of(bad_task).find("fly"), std::string::npos);
+  EXPECT_NE(sweep_error(bad_task).find("fly"), std::string::npos);
   SweepPlan no_steps = p;
   no_steps.steps = 0;
-  EXPECT_NE(error_of(no_steps).find("--steps 0"), std::string::npos);
+  EXPECT_NE(sweep_error(no_steps).find("--steps 0"), std::string::npos);
   SweepPlan bad_set = p;
   bad_set.sets = {"sac.hiden=3"};
-  EXPECT_NE(error_of(bad_set).find("sac.hiden"), std::string::npos);
+  EXPECT_NE(sweep_error(bad_set).find("sac.hiden"), std::string::npos);
   SweepPlan no_seeds = p;
   no_seeds.seeds.clear();
-  EXPECT_NE(error_of(no_seeds).find("at least one"), std::string::npos);
+  EXPECT_NE(sweep_error(no_seeds).find("at least one"), std::string::npos);
+}
+
+// The plan is saved in the sweep directory; another plan into it is refused before any run.
+TEST(Sweep, RefusesADirectoryMadeByAnotherPlan) {
+  fs::path out = fresh_dir("lagea_sweep_other_plan");
+  SweepPlan p = plan_in(out);
+  p.program = fake_trainer(out).string();
+  run_sweep(p, stderr);
+  SweepPlan other = p;
+  other.seeds = {1, 3};
+  EXPECT_NE(error_of([&] { run_sweep(other, stderr); }).find("its seeds are 1,2, not 1,3"),
+            std::string::npos);
+  EXPECT_EQ(lines(out / "calls.txt"), 8);  // nothing trained
+  EXPECT_FALSE(fs::exists(out / "reach__sac__3"));
 }
 
 }  // namespace
