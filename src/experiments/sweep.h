@@ -1,7 +1,9 @@
 // The learning benchmark: methods x tasks x seeds, each a `lagea train` child process (one
 // libtorch thread each, `jobs` at a time: on 2 cores two single-thread runs beat one two-thread
 // run, platform.md), then a results table in the paper's format (Markdown + CSV).
-// A sweep directory is resumable: finished runs are kept, interrupted ones resumed.
+// A sweep directory is resumable: finished runs are kept, interrupted ones resumed. On a cluster
+// the same runs are a Slurm job array instead (slurm.h); the plan is saved in the directory
+// (sweep_plan_file.h).
 #pragma once
 
 #include <cstdint>

@@ -11,11 +11,11 @@
 namespace lagea::experiments {
 
 enum class RunState {  // in state_name's order
-  kDone,     // summary.json of a finished run
-  kRunning,  // a process holds its RunDirLock
-  kStopped,  // checkpointed on a stop signal; rerunning (or its requeued task) resumes it
-  kFailed,   // started (it has a <run>.log) and ended otherwise: the log says why
-  kPending,  // not started
+  kDone,               // summary.json of a finished run
+  kRunning,            // a process holds its RunDirLock
+  kStopped,            // checkpointed on a stop signal; rerunning (or its requeued task) resumes it
+  kFailed,             // started (it has a <run>.log) and ended otherwise: the log says why
+  kPending,            // not started
 };
 
 const char* state_name(RunState state);

@@ -5,26 +5,35 @@
 # resumes, and its eval.csv, metrics.csv and summary.json equal those of the same run trained
 # locally without interruption, except the fields that are wall-clock or where it ran: the
 # wall_s/sps columns, and summary.json's run_dir, resumed_from, wall_s and steps_per_s.
-# Also the bad inputs: no sbatch on PATH, an unreachable controller, an unknown partition and a
-# sweep directory made by another plan, each one line and exit status 2.
+# Also --dry-run (no Slurm needed), and the bad inputs: no sbatch on PATH, an unreachable
+# controller, an unknown partition and a sweep directory made by another plan, each one line
+# and exit status 2.
 # Exit status 77 (skipped) where Slurm cannot start: not root, or slurm-wlm/munge not installed.
 #   slurm_sweep_test.sh LAGEA WORK_DIR
 set -u
 lagea=$1
 work=$2
 here=$(dirname "$0")
+export PATH="$PATH:/usr/sbin:/sbin"  # the daemons live there, and a non-login PATH may lack it
 source "$here/slurm_cluster.sh"
 rm -rf "$work"
 mkdir -p "$work"
 cluster=$(mktemp -d /tmp/lagea-slurm.XXXXXX)  # short: munged's socket path has a length limit
 job=""
+fail() { echo "FAILED: $*"; exit 1; }
 cleanup() {
   [ -n "$job" ] && scancel "$job" 2>/dev/null
   slurm_stop
   rm -rf "$cluster"
 }
 trap cleanup EXIT
-fail() { echo "FAILED: $*"; exit 1; }
+
+# --dry-run needs no Slurm: it prints the script, one array task per run, and writes nothing
+"$lagea" sweep --launcher slurm --dry-run --steps 100 --methods sac --tasks reach,drawer-close \
+  --seeds 1,2 --out "$work/dry" >"$work/dry.txt" || fail "--dry-run: $(cat "$work/dry.txt")"
+grep -q '^#SBATCH --array=0-3$' "$work/dry.txt" && grep -q 'sweep --array-task' "$work/dry.txt" ||
+  fail "--dry-run printed: $(cat "$work/dry.txt")"
+[ ! -e "$work/dry" ] || fail "--dry-run wrote $work/dry"
 
 # not in a $(subshell): slurm_stop needs what slurm_start set
 slurm_start "$cluster" >"$work/slurm_start.txt" ||
