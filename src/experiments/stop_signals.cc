@@ -20,8 +20,8 @@ StopSignals::StopSignals() : alt_stack_(kAltStackBytes) {
   ::sigemptyset(&stop.sa_mask);
   ::sigaction(SIGINT, &stop, &old_int_);
   ::sigaction(SIGTERM, &stop, &old_term_);
-  ::sigaction(SIGUSR1, &stop,
-              &old_usr1_);  // sbatch --signal=B:USR1@<s>, passed on by the batch script
+  // Slurm's warning before a time limit (sbatch --signal=B:USR1@<s>, passed on by the batch shell)
+  ::sigaction(SIGUSR1, &stop, &old_usr1_);
 }
 
 StopSignals::~StopSignals() {
