@@ -73,16 +73,23 @@ std::vector<ScoredEpisode> scored(const std::vector<const ProbeEpisode*>& episod
   return out;
 }
 
-// Task progress itself and uniform noise: the probe's calibration, ~1 and ~0.5 AUC.
+// Task progress, its change per step and uniform noise: the probe's calibration (a potential
+// should score like the first, a delta reward like the second, nothing should score below noise).
 VariantScores reference_scores(const std::vector<const ProbeEpisode*>& heldout, Rng& rng) {
-  std::vector<ScoredEpisode> progress = scored(heldout), noise = progress;
+  std::vector<ScoredEpisode> progress = scored(heldout), change = progress, noise = progress;
   for (size_t i = 0; i < heldout.size(); ++i) {
-    progress[i].signal = heldout[i]->progress;
-    for (int t = 0; t < heldout[i]->steps(); ++t) noise[i].signal.push_back(rng.uniform(0, 1));
+    const std::vector<double>& p = heldout[i]->progress;
+    progress[i].signal = p;
+    for (size_t t = 0; t < p.size(); ++t) {
+      change[i].signal.push_back(t == 0 ? 0.0 : p[t] - p[t - 1]);
+      noise[i].signal.push_back(rng.uniform(0, 1));
+    }
   }
-  return {"reference",
-          "task progress (the dense reward) and uniform noise: the scale's two ends",
-          {score_signal("task_progress", progress), score_signal("random", noise)}};
+  return {.variant = "reference",
+          .what = "task progress (the dense reward), its change per step, uniform noise",
+          .signals = {score_signal("task_progress", progress),
+                      score_signal("task_progress_change", change),
+                      score_signal("random", noise)}};
 }
 
 RunConfig variant_config(const RunConfig& base, const ProbeVariant& v) {

@@ -72,6 +72,7 @@ TEST_F(RewardProbe, TaskProgressScoresOneAndNoiseScoresChance) {
   EXPECT_NEAR(progress.step_progress, 1.0, 1e-9);
   EXPECT_GT(progress.spearman_quality, 0.8);
   EXPECT_GT(progress.auc, 0.9);
+  EXPECT_NEAR(signal(result_->rows[0], "task_progress_change").step_delta, 1.0, 1e-9);
   const SignalScore& noise = signal(result_->rows[0], "random");
   EXPECT_NEAR(noise.auc, 0.5, 0.05);
   EXPECT_LT(std::abs(noise.spearman_quality), 0.6);
