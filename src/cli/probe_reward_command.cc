@@ -52,7 +52,8 @@ void add_options(CLI::App& sub, ProbeRewardOptions& o) {
   sub.add_option("--out", o.out, "report directory: report.md, report.json, feedback/")
       ->capture_default_str();
   sub.footer(
-      "--task all probes every registered task, --task a,b the tasks listed. Scores are on the held-out episodes only: "
+      "--task all probes every registered task, --task a,b the tasks listed. Scores are on the "
+      "held-out episodes only: "
       "Spearman of the episode's return under each signal with its quality level (1 - epsilon) "
       "and with its mean task progress, ROC-AUC of the per-step value for steps of episodes "
       "with a success against those without, and the gap of its mean on success steps over "
@@ -87,50 +88,49 @@ std::vector<std::string> probe_tasks(const std::string& spec) {
 }  // namespace
 
 Command probe_reward_command() {
-  return {"probe-reward",
-          "score each method's shaping signal on held-out episodes of graded quality",
-          [](CLI::App& sub) {
-            auto o = std::make_shared<ProbeRewardOptions>();
-            o->config.env.variant = "fixed";  // the paper's main table, as the sweep
-            add_options(sub, *o);
-            return [o]() -> nlohmann::json {
-              std::vector<std::string> tasks = probe_tasks(o->config.env.task);
-              o->config.env.task = tasks.front();  // "all" is no task to validate
-              experiments::configure(o->config, o->config_file, o->sets);
-              learn::set_torch_threads(o->config.train.threads);
-              if (o->variants.empty()) {
-                for (const auto& v : experiments::probe_variants()) o->variants.push_back(v.name);
-              }
-              std::vector<experiments::RewardProbeResult> results;
-              std::string report =
-                  fmt::format("# Reward probe\n\nMade by `{}`.\n\n", command_line());
-              nlohmann::json json = nlohmann::json::array();
-              for (const auto& task : tasks) {
-                experiments::RunConfig config = o->config;
-                config.env.task = task;
-                fmt::print("{} ({}): recording {} x {} episodes\n", task, config.env.variant,
-                           o->probe.epsilons.size(),
-                           o->probe.train_episodes + o->probe.heldout_episodes);
-                std::fflush(stdout);
-                results.push_back(experiments::probe_rewards(config, o->probe, o->variants,
-                                                             o->out / "feedback" / task, stdout));
-                std::string table = experiments::probe_markdown(results.back(), o->probe);
-                fmt::print("\n{}", table);
-                report += table;
-                json.push_back(experiments::to_json(results.back()));
-                // after every task, so a long --task all run can be read (and stopped) early
-                std::string summary =
-                    tasks.size() > 1 ? experiments::probe_summary_markdown(results) : "";
-                fs::create_directories(o->out);
-                experiments::write_file_atomic(o->out / "report.md", report + summary);
-                experiments::write_file_atomic(o->out / "report.json", json.dump(2) + "\n");
-              }
-              if (tasks.size() > 1) fmt::print("{}", experiments::probe_summary_markdown(results));
-              fmt::print("wrote {} and {}\n", (o->out / "report.md").string(),
-                         (o->out / "report.json").string());
-              return {{"out", o->out.string()}, {"tasks", json}};
-            };
-          }};
+  return {
+      "probe-reward", "score each method's shaping signal on held-out episodes of graded quality",
+      [](CLI::App& sub) {
+        auto o = std::make_shared<ProbeRewardOptions>();
+        o->config.env.variant = "fixed";  // the paper's main table, as the sweep
+        add_options(sub, *o);
+        return [o]() -> nlohmann::json {
+          std::vector<std::string> tasks = probe_tasks(o->config.env.task);
+          o->config.env.task = tasks.front();  // "all" is no task to validate
+          experiments::configure(o->config, o->config_file, o->sets);
+          learn::set_torch_threads(o->config.train.threads);
+          if (o->variants.empty()) {
+            for (const auto& v : experiments::probe_variants()) o->variants.push_back(v.name);
+          }
+          std::vector<experiments::RewardProbeResult> results;
+          std::string report = fmt::format("# Reward probe\n\nMade by `{}`.\n\n", command_line());
+          nlohmann::json json = nlohmann::json::array();
+          for (const auto& task : tasks) {
+            experiments::RunConfig config = o->config;
+            config.env.task = task;
+            fmt::print("{} ({}): recording {} x {} episodes\n", task, config.env.variant,
+                       o->probe.epsilons.size(),
+                       o->probe.train_episodes + o->probe.heldout_episodes);
+            std::fflush(stdout);
+            results.push_back(experiments::probe_rewards(config, o->probe, o->variants,
+                                                         o->out / "feedback" / task, stdout));
+            std::string table = experiments::probe_markdown(results.back(), o->probe);
+            fmt::print("\n{}", table);
+            report += table;
+            json.push_back(experiments::to_json(results.back()));
+            // after every task, so a long --task all run can be read (and stopped) early
+            std::string summary =
+                tasks.size() > 1 ? experiments::probe_summary_markdown(results) : "";
+            fs::create_directories(o->out);
+            experiments::write_file_atomic(o->out / "report.md", report + summary);
+            experiments::write_file_atomic(o->out / "report.json", json.dump(2) + "\n");
+          }
+          if (tasks.size() > 1) fmt::print("{}", experiments::probe_summary_markdown(results));
+          fmt::print("wrote {} and {}\n", (o->out / "report.md").string(),
+                     (o->out / "report.json").string());
+          return {{"out", o->out.string()}, {"tasks", json}};
+        };
+      }};
 }
 
 }  // namespace lagea::cli

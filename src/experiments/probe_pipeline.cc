@@ -31,9 +31,9 @@ std::optional<FeedbackChannel> make_feedback(const RunConfig& c, const DeliveryC
                                              MethodRunner& method, const fs::path& log) {
   if (!method.spec().inputs.feedback) return std::nullopt;
   fs::remove(log);
-  FeedbackChannelOptions o{delivery,        c.feedback,   c.shaping.key_frames.mode == "vlm",
-                           frames.camera(), frames.dim(), log,
-                           stream_seed(c.env.seed, RngStream::kFeedback)};
+  FeedbackChannelOptions o{
+      delivery,     c.feedback, c.shaping.key_frames.mode == "vlm",           frames.camera(),
+      frames.dim(), log,        stream_seed(c.env.seed, RngStream::kFeedback)};
   return std::make_optional<FeedbackChannel>(o, env, method.method(), *method.texts(),
                                              env.instruction());
 }

@@ -14,7 +14,7 @@ namespace lagea::experiments {
 
 // One held-out episode under one signal.
 struct ScoredEpisode {
-  double quality = 0;            // 1 - epsilon
+  double quality = 0;                 // 1 - epsilon
   double progress = 0;                // mean task progress (the dense oracle reward) over its steps
   std::vector<uint8_t> success;       // (T) the success test after each action
   std::vector<double> step_progress;  // (T) task progress after each action

@@ -48,14 +48,14 @@ struct ProbeEpisode {
   uint64_t seed = 0;
   double epsilon = 0;
   bool heldout = false;
-  std::vector<float> obs;             // ((T + 1) x obs_dim), the reset observation first
-  std::vector<float> actions;         // (T x action_dim)
-  std::vector<float> frames;          // ((T + 1) x frame_dim), the reset frame first
-  std::vector<uint8_t> success;       // (T) after each action
-  std::vector<uint8_t> terminated;    // (T)
-  std::vector<double> progress;       // (T) the dense oracle reward after each action (Meta-World:
-                                      // 10 x the task's progress in [0, 1])
-  std::vector<env::StepInfo> infos;   // (T) privileged state, for the reflections
+  std::vector<float> obs;            // ((T + 1) x obs_dim), the reset observation first
+  std::vector<float> actions;        // (T x action_dim)
+  std::vector<float> frames;         // ((T + 1) x frame_dim), the reset frame first
+  std::vector<uint8_t> success;      // (T) after each action
+  std::vector<uint8_t> terminated;   // (T)
+  std::vector<double> progress;      // (T) the dense oracle reward after each action (Meta-World:
+                                     // 10 x the task's progress in [0, 1])
+  std::vector<env::StepInfo> infos;  // (T) privileged state, for the reflections
   int steps() const { return static_cast<int>(success.size()); }
 };
 
@@ -83,8 +83,8 @@ struct VariantScores {
 struct RewardProbeResult {
   std::string task, env_variant;
   std::vector<uint64_t> train_seeds, heldout_seeds;
-  int heldout_successes = 0;         // held-out episodes with a success step
-  std::vector<VariantScores> rows;   // "reference" (task progress, random noise) first
+  int heldout_successes = 0;        // held-out episodes with a success step
+  std::vector<VariantScores> rows;  // "reference" (task progress, random noise) first
   double record_s = 0;
 };
 

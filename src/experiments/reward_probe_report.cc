@@ -63,7 +63,8 @@ std::string probe_markdown(const RewardProbeResult& r, const RewardProbeConfig& 
   for (const auto& v : r.rows) {
     if (v.stats.empty()) continue;
     std::vector<std::string> items;
-    for (const auto& [name, value] : v.stats) items.push_back(fmt::format("{} {:.3g}", name, value));
+    for (const auto& [name, value] : v.stats)
+      items.push_back(fmt::format("{} {:.3g}", name, value));
     out += fmt::format("- {}: {}\n", v.variant, fmt::join(items, ", "));
   }
   return out + "\n";

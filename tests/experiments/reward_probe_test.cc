@@ -38,8 +38,8 @@ class RewardProbe : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     learn::set_torch_threads(1);
-    RewardProbeConfig probe{.epsilons = {0, 1}, .train_episodes = 2, .heldout_episodes = 5,
-                            .updates = 20};
+    RewardProbeConfig probe{
+        .epsilons = {0, 1}, .train_episodes = 2, .heldout_episodes = 5, .updates = 20};
     dir_ = fs::temp_directory_path() / "lagea_reward_probe_test";
     result_ = new RewardProbeResult(
         probe_rewards(tiny_config(), probe, {"liv", "lagea"}, dir_ / "feedback"));
