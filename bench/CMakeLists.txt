@@ -18,3 +18,6 @@ target_link_libraries(encoders_bench PRIVATE lagea_encoders benchmark::benchmark
 
 add_executable(feedback_loop_bench feedback_loop_bench.cc)
 target_link_libraries(feedback_loop_bench PRIVATE lagea_experiments lagea_net_testing CLI11::CLI11)
+
+add_executable(gemm_bench gemm_bench.cc)
+target_link_libraries(gemm_bench PRIVATE lagea_learn benchmark::benchmark ${TORCH_LIBRARIES})

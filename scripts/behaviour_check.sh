@@ -5,9 +5,10 @@
 #   bash scripts/behaviour_check.sh compare DIR   # after it: exit 1 on any difference
 # Runs: sac, furl and lagea on reach and drawer-open (fixed goal), seed 0, 3,000 steps with a
 # 1,000-step warm-up, evaluated every 1,500 steps. Compared: every value of every column except
-# the wall-clock ones (sps, wall_s), as printed text. A column only the recorded run has must be
-# empty or NaN in every row there (a method that stopped declaring a column it never reported);
-# a column only the new run has must be 0 in every row (a new counter that never counted).
+# the wall-clock ones (sps, wall_s, the time_* stage breakdown), as printed text. A column only
+# the recorded run has must be empty or NaN in every row there (a method that stopped declaring a
+# column it never reported); a column only the new run has must be 0 in every row (a new counter
+# that never counted).
 # LAGEA=path picks the binary (default ./build/lagea).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -33,21 +34,21 @@ for task in reach drawer-open; do
 import csv, math, sys
 old_path, new_path = sys.argv[1], sys.argv[2]
 old, new = list(csv.DictReader(open(old_path))), list(csv.DictReader(open(new_path)))
-clock = {"sps", "wall_s"}
+def clock(c): return c in ("sps", "wall_s") or c.startswith("time_")
 def empty(v): return v == "" or v.lower() == "nan"
 problems = []
 if len(old) != len(new): problems.append(f"{len(old)} rows recorded, {len(new)} now")
 old_cols = list(old[0].keys()) if old else []
 new_cols = list(new[0].keys()) if new else []
-added = [c for c in new_cols if c not in old_cols]
+added = [c for c in new_cols if c not in old_cols and not clock(c)]
 for c in added:  # a new counter that stayed zero (e.g. diverged) changes no behaviour
     if not all(r[c] in ("0", "0.0") for r in new): problems.append(f"new column '{c}' with values")
 for c in old_cols:
-    if c in new_cols or c in clock: continue
+    if c in new_cols or clock(c): continue
     if not all(empty(r[c]) for r in old): problems.append(f"column '{c}' with values is gone")
 for i, (a, b) in enumerate(zip(old, new)):
     for c in new_cols:
-        if c in clock or c not in a: continue
+        if clock(c) or c not in a: continue
         if a[c] != b[c]: problems.append(f"row {i} column '{c}': {a[c]} recorded, {b[c]} now")
 name = new_path.split("/")[-2] + "/" + new_path.split("/")[-1]
 if problems:

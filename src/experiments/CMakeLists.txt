@@ -1,7 +1,7 @@
 add_library(lagea_experiments agents.cc evaluate.cc feedback_channel.cc frame_encoder.cc launch.cc
             method_runner.cc plot.cc probe_pipeline.cc probe_scores.cc progress.cc relay_agent.cc
             reward_probe.cc reward_probe_report.cc run_config.cc run_dir.cc run_logs.cc
-            side_thread.cc slurm.cc stop_signals.cc subprocess.cc sweep.cc sweep_plan_file.cc
+            side_thread.cc slurm.cc stage_clock.cc stop_signals.cc subprocess.cc sweep.cc sweep_plan_file.cc
             sweep_status.cc train_env.cc trainer.cc trainer_state.cc where_ran.cc)
 target_link_libraries(lagea_experiments PUBLIC lagea_learn lagea_env lagea_shaping lagea_encoders
                       lagea_feedback nlohmann_json::nlohmann_json PRIVATE ${TORCH_LIBRARIES})

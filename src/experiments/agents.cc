@@ -28,6 +28,10 @@ void Agents::act_deterministic(std::span<const float> obs, std::span<float> acti
   main_.act(obs, /*deterministic=*/true, action);
 }
 
+void Agents::begin_update(const learn::Batch& batch) {
+  if (relay_) relay_->begin(batch);
+}
+
 learn::SacStats Agents::update(const learn::Batch& batch, std::span<const float> reward) {
   return relay_ ? relay_->update(main_, batch, reward) : main_.update(batch, reward);
 }

@@ -23,8 +23,14 @@ class Agents {
   void act(std::span<const float> obs, int episode_step, Rng& rng, std::span<float> action);
   // The main agent's deterministic action (evaluation).
   void act_deterministic(std::span<const float> obs, std::span<float> action);
+  // Starts what of the update needs no shaped reward (relay's plain agent, on its side thread);
+  // `batch` must stay unchanged until update() returns.
+  void begin_update(const learn::Batch& batch);
   // One update of every agent on the batch: the main one on `reward`.
   learn::SacStats update(const learn::Batch& batch, std::span<const float> reward);
+
+  // Seconds relay's plain agent has updated on its side thread (0 without one).
+  double plain_busy_s() const { return relay_ ? relay_->side_busy_s() : 0.0; }
 
   void save(learn::ArchiveWriter& out) const;
   void restore(const learn::ArchiveReader& in);

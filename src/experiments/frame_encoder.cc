@@ -24,10 +24,13 @@ void FrameEncoder::reset(TrainEnv& env) {
   episode_success_.clear();
 }
 
-void FrameEncoder::step(TrainEnv& env, bool success) {
+void FrameEncoder::step(TrainEnv& env, bool success, StageClock* clock) {
   // the frame before this action is the one after the previous action (or the reset frame)
   before_.swap(after_);
-  after_ = embed(env);
+  render::Image frame = env.render(camera_, size_, size_);
+  if (clock) clock->lap(Stage::kRender);
+  after_ = encoder_->encode(frame).values;
+  if (clock) clock->lap(Stage::kEncode);
   episode_frames_.insert(episode_frames_.end(), after_.begin(), after_.end());
   episode_success_.push_back(success ? 1 : 0);
 }

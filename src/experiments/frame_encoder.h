@@ -12,6 +12,7 @@
 #include "core/bounds.h"
 #include "encoders/embeddings.h"
 #include "encoders/image_encoder.h"
+#include "experiments/stage_clock.h"
 #include "experiments/train_env.h"
 #include "learn/archive.h"
 #include "shaping/method.h"
@@ -45,8 +46,8 @@ class FrameEncoder {
 
   // An episode starts: its reset frame is the first step's before-frame.
   void reset(TrainEnv& env);
-  // After an env step: renders and embeds the frame after the action.
-  void step(TrainEnv& env, bool success);
+  // After an env step: renders and embeds the frame after the action (each a lap of `clock`).
+  void step(TrainEnv& env, bool success, StageClock* clock = nullptr);
   std::span<const float> before() const { return before_; }  // (dim) of the last step
   std::span<const float> after() const { return after_; }    // (dim)
   // The episode so far: (T x dim) frames after each action and the T success flags.

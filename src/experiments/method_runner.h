@@ -46,6 +46,8 @@ class MethodRunner {
   void finish(std::span<double> stats);
   // Waits for the head training, if any runs (before its batch goes away).
   void wait();
+  // Seconds the head training has run beside SAC (0 when it runs in line).
+  double side_busy_s() const { return side_ ? side_->busy_s() : 0.0; }
 
   // The reward probe's view of a batch, without training the heads: per row "shaping" (the
   // reward minus the task reward: what the method adds), then the method's named terms; and the

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/error.h"
+
 namespace lagea::experiments {
 
 RelayAgent::RelayAgent(shaping::RelaySchedule& schedule, const learn::SacConfig& sac, int obs_dim,
@@ -23,6 +25,12 @@ void RelayAgent::act(std::span<const float> obs, Rng& rng, std::span<float> acti
   for (auto& a : action) a = std::clamp(a + float(rng.normal(0, noise)), -1.0f, 1.0f);
 }
 
+void RelayAgent::begin(const learn::Batch& batch) {
+  if (!side_) return;
+  side_->run([this, &batch] { plain_.update(batch, batch.reward); });
+  begun_ = true;
+}
+
 learn::SacStats RelayAgent::update(learn::Sac& main, const learn::Batch& batch,
                                    std::span<const float> reward) {
   if (!side_) {
@@ -30,7 +38,8 @@ learn::SacStats RelayAgent::update(learn::Sac& main, const learn::Batch& batch,
     plain_.update(batch, batch.reward);
     return s;
   }
-  side_->run([this, &batch] { plain_.update(batch, batch.reward); });
+  LAGEA_CHECK(begun_);  // else the plain agent would miss this update
+  begun_ = false;
   learn::SacStats s;
   try {
     s = main.update(batch, reward);

@@ -28,9 +28,16 @@ class RelayAgent {
   bool acts_at(int episode_step) const;
   // The plain agent's action with the schedule's noise, clipped to [-1, 1].
   void act(std::span<const float> obs, Rng& rng, std::span<float> action);
-  // Updates `main` on (batch, reward) and the plain agent on the batch's own sparse reward.
+  // Starts the plain agent's update on the batch's own sparse reward on the side thread (with
+  // overlap): it needs no shaped reward, so it runs while the method computes one. `batch`
+  // must stay unchanged until update() returns.
+  void begin(const learn::Batch& batch);
+  // Updates `main` on (batch, reward), and the plain agent unless begin() started it; waits.
   learn::SacStats update(learn::Sac& main, const learn::Batch& batch,
                          std::span<const float> reward);
+
+  // Seconds the plain agent's updates have run beside the main agent's (0 in line).
+  double side_busy_s() const { return side_ ? side_->busy_s() : 0.0; }
 
   void save(learn::ArchiveWriter& out) const { plain_.save(out, "plain."); }
   void restore(const learn::ArchiveReader& in) { plain_.restore(in, "plain."); }
@@ -39,6 +46,7 @@ class RelayAgent {
   shaping::RelaySchedule& schedule_;
   learn::Sac plain_;
   std::unique_ptr<SideThread> side_;  // where plain_ updates (overlap), else none
+  bool begun_ = false;                // begin() started the plain agent's update
 };
 
 }  // namespace lagea::experiments

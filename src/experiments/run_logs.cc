@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "experiments/stage_clock.h"
+
 namespace lagea::experiments {
 namespace {
 
@@ -19,6 +21,7 @@ std::vector<std::string> metrics_header(const std::vector<std::string>& stat_col
   h.insert(h.end(), kSacColumns.begin(), kSacColumns.end());
   h.push_back("sps");
   h.insert(h.end(), stat_columns.begin(), stat_columns.end());
+  h.insert(h.end(), StageClock::columns().begin(), StageClock::columns().end());
   return h;
 }
 
@@ -30,7 +33,7 @@ RunLogs::RunLogs(const RunDir& dir, const std::vector<std::string>& stat_columns
                                         state ? state->metrics_bytes : -1)),
       eval_(std::make_unique<CsvLog>(dir.eval(), kEvalColumns, state ? state->eval_bytes : -1)) {}
 
-void RunLogs::episode(const TrainerState& s, double seconds) {
+void RunLogs::episode(const TrainerState& s, double seconds, const std::vector<double>& times) {
   double n = std::max<int64_t>(s.episode_updates, 1);
   std::vector<double> row = {double(s.step),          double(s.episode),     s.episode_return,
                              double(s.success_final), double(s.success_any), double(s.episode_step),
@@ -38,6 +41,7 @@ void RunLogs::episode(const TrainerState& s, double seconds) {
   for (double sum : s.episode_losses) row.push_back(s.episode_updates ? sum / n : NAN);
   row.push_back(s.episode_step / std::max(seconds, 1e-9));
   for (double sum : s.episode_stats) row.push_back(s.episode_updates ? sum / n : NAN);
+  row.insert(row.end(), times.begin(), times.end());
   metrics_->row(row);
 }
 

@@ -1,5 +1,6 @@
 #include "experiments/side_thread.h"
 
+#include <chrono>
 #include <utility>
 
 namespace lagea::experiments {
@@ -33,6 +34,11 @@ void SideThread::wait() {
   if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
 }
 
+double SideThread::busy_s() const {
+  std::lock_guard lock(mutex_);
+  return busy_s_;
+}
+
 void SideThread::loop(const std::function<void()>& init) {
   if (init) init();
   std::unique_lock lock(mutex_);
@@ -42,12 +48,15 @@ void SideThread::loop(const std::function<void()>& init) {
     std::function<void()> job = std::move(job_);
     lock.unlock();
     std::exception_ptr error;
+    auto start = std::chrono::steady_clock::now();
     try {
       job();
     } catch (...) {
       error = std::current_exception();
     }
+    auto seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start);
     lock.lock();
+    busy_s_ += seconds.count();
     error_ = error;
     busy_ = false;
     changed_.notify_all();

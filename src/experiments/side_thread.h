@@ -22,15 +22,18 @@ class SideThread {
   void run(std::function<void()> job);
   // Blocks until the job is done; rethrows what it threw.
   void wait();
+  // Seconds spent running jobs so far (StageClock's side columns).
+  double busy_s() const;
 
  private:
   void loop(const std::function<void()>& init);
 
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::condition_variable changed_;
   std::function<void()> job_;
   bool busy_ = false, stopping_ = false;
   std::exception_ptr error_;
+  double busy_s_ = 0;
   std::thread thread_;
 };
 

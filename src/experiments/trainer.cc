@@ -16,9 +16,11 @@
 #include "experiments/plot.h"
 #include "experiments/progress.h"
 #include "experiments/run_logs.h"
+#include "experiments/stage_clock.h"
 #include "experiments/stop_signals.h"
 #include "experiments/trainer_state.h"
 #include "experiments/where_ran.h"
+#include "learn/linear.h"
 #include "learn/sac.h"
 
 namespace lagea::experiments {
@@ -130,13 +132,19 @@ class Trainer {
     record_where_ran(dir_, resumed_from_);
     StopSignals stop;  // a stop request checkpoints and returns at the next step
     session_start_ = episode_start_ = Clock::now();
+    clock_.start();
+    int64_t multiply_adds = learn::gemm_multiply_adds();
     while (state_.step < config_.train.steps && !stop.requested()) step();
+    multiply_adds = learn::gemm_multiply_adds() - multiply_adds;
     bool interrupted = stop.requested();
     // checkpoint first: the closing evaluation is a report, so a resumed run must not see it
     checkpoint();
     if (!interrupted && state_.last_eval_step != state_.step) evaluate_now();
     progress_.finish();
     TrainResult result = state_.result(dir_.root, resumed_from_, interrupted, wall_s());
+    result.ms_per_step = clock_.session();
+    int64_t updating = state_.step - std::max(resumed_from_, config_.train.warmup);
+    result.gemm_multiply_adds_per_step = updating > 0 ? double(multiply_adds) / updating : 0.0;
     write_file_atomic(dir_.summary(), summary_json(result, config_));
     plot_run(dir_.root, dir_.curve());
     return result;
@@ -144,13 +152,14 @@ class Trainer {
 
  private:
   // ------------------------------------------------------------------ one env step
+  // Each stage ends with a lap of clock_ (the per-stage time breakdown).
   void step() {
-    act();                                             // warm-up, relay's plain agent, SAC
-    EnvStep s = env_->step(action_);                   // physics
-    if (frames_) frames_->step(*env_, s.success);      // render + encode
-    if (feedback_) feedback_->record(*env_, s.info);   // the episode's record
-    store(s);                                          // replay row
-    if (state_.step > config_.train.warmup) update();  // shaping reward, heads, SAC
+    act();                                                  // warm-up, relay's plain agent, SAC
+    EnvStep s = physics();                                  // env step
+    if (frames_) frames_->step(*env_, s.success, &clock_);  // render + encode
+    record(s);                                              // the feedback channel's record
+    store(s);                                               // replay row
+    if (state_.step > config_.train.warmup) update();       // shaping reward, heads, SAC
     if (s.terminated || s.truncated) {
       end_episode();
     } else {
@@ -170,6 +179,19 @@ class Trainer {
     } else {
       agents_.act(obs_, state_.episode_step, rng_, action_);
     }
+    clock_.lap(Stage::kAct);
+  }
+
+  EnvStep physics() {
+    EnvStep s = env_->step(action_);
+    clock_.lap(Stage::kPhysics);
+    return s;
+  }
+
+  void record(const EnvStep& s) {
+    if (!feedback_) return;
+    feedback_->record(*env_, s.info);
+    clock_.lap(Stage::kRecord);
   }
 
   void store(const EnvStep& s) {
@@ -186,15 +208,21 @@ class Trainer {
                      .frame_after = frames_ ? frames_->after() : std::span<const float>{}});
     episode_actions_.insert(episode_actions_.end(), action_.begin(), action_.end());
     state_.add_step(row, s.reward, s.success, s.diverged);
+    clock_.lap(Stage::kStore);
   }
 
   void update() {
     std::span<double> method_stats = std::span(stats_).first(method_.columns().size());
     for (int u = 0; u < config_.train.updates_per_step; ++u) {
       buffer_.sample(rng_, batch_);
+      agents_.begin_update(batch_);  // relay's plain agent starts: it needs no shaped reward
+      clock_.lap(Stage::kSample);
       method_.begin(batch_, state_.step, reward_, method_stats);  // reward; heads start training
-      learn::SacStats s = agents_.update(batch_, reward_);        // SAC (+ relay's plain agent)
-      method_.finish(method_stats);                               // heads done
+      clock_.lap(Stage::kReward);
+      learn::SacStats s = agents_.update(batch_, reward_);  // SAC (+ relay's plain agent)
+      clock_.lap(Stage::kSac);
+      method_.finish(method_stats);  // heads done
+      clock_.lap(Stage::kWaitHeads);
       if (feedback_) feedback_->counts(std::span(stats_).subspan(method_stats.size()));
       state_.add_update(s, stats_);
     }
@@ -211,7 +239,11 @@ class Trainer {
     } else if (frames_) {
       method_.method().on_episode_end(frames_->episode());  // success EMA, stores, relay
     }
-    logs_->episode(state_, std::chrono::duration<double>(Clock::now() - episode_start_).count());
+    clock_.side_total(SideJob::kHeads, method_.side_busy_s());
+    clock_.side_total(SideJob::kPlainSac, agents_.plain_busy_s());
+    clock_.lap(Stage::kEpisodeEnd);
+    logs_->episode(state_, std::chrono::duration<double>(Clock::now() - episode_start_).count(),
+                   clock_.end_episode());
     progress_.episode(state_.success_final);
     ++state_.episode;
     start_episode();
@@ -225,6 +257,7 @@ class Trainer {
     if (feedback_) feedback_->reset();
     agents_.begin_episode();
     episode_start_ = Clock::now();
+    clock_.lap(Stage::kEpisodeEnd);
   }
 
   // ------------------------------------------------------------------ evaluation
@@ -239,6 +272,7 @@ class Trainer {
     logs_->eval(state_.step, r, wall_s());
     state_.add_eval(r);
     progress_.eval(state_.step, r);
+    clock_.lap(Stage::kEval);
   }
 
   // ------------------------------------------------------------------ checkpoints
@@ -254,6 +288,7 @@ class Trainer {
     if (feedback_) feedback_->save(out);
     method_.save(out);
     out.commit();
+    clock_.lap(Stage::kCheckpoint);
   }
 
   void resume() {
@@ -300,6 +335,7 @@ class Trainer {
   TrainerState state_;
   std::optional<RunLogs> logs_;
   Progress progress_;
+  StageClock clock_;
   Clock::time_point session_start_, episode_start_;
   double wall_before_ = 0;  // wall time of earlier sessions of this run
   int64_t resumed_from_ = 0;
@@ -336,6 +372,9 @@ std::string summary_json(const TrainResult& r, const RunConfig& c) {
       {"first_solved_step", r.first_solved_step},
       {"diverged_episodes", r.diverged_episodes},
   };
+  // this session's breakdown (NaN, e.g. nothing timed, is written as null) and arithmetic
+  for (const auto& [stage, ms] : r.ms_per_step) j["ms_per_step"][stage] = ms;
+  j["gemm_multiply_adds_per_step"] = r.gemm_multiply_adds_per_step;
   return j.dump(2) + "\n";
 }
 

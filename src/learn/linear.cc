@@ -3,12 +3,15 @@
 #include <oneapi/dnnl/dnnl.h>
 #include <torch/torch.h>
 
+#include <atomic>
 #include <cmath>
 
 #include "core/error.h"
 
 namespace lagea::learn {
 namespace {
+
+std::atomic<int64_t> multiply_adds{0};
 
 // Row-major C = A op(B)-style product, C (m x n), beta 0 overwrites C and 1 adds to it.
 void gemm(char trans_a, char trans_b, int64_t m, int64_t n, int64_t k, const at::Tensor& a,
@@ -17,6 +20,7 @@ void gemm(char trans_a, char trans_b, int64_t m, int64_t n, int64_t k, const at:
   dnnl_status_t status = dnnl_sgemm(trans_a, trans_b, m, n, k, 1.0f, a.data_ptr<float>(), lda,
                                     b.data_ptr<float>(), ldb, beta, c.data_ptr<float>(), n);
   LAGEA_CHECK(status == dnnl_success);
+  multiply_adds.fetch_add(m * n * k, std::memory_order_relaxed);
 }
 
 struct Linear : torch::autograd::Function<Linear> {
@@ -61,6 +65,8 @@ struct Linear : torch::autograd::Function<Linear> {
 at::Tensor linear(const at::Tensor& x, const at::Tensor& weight, const at::Tensor& bias) {
   return Linear::apply(x, weight, bias);
 }
+
+int64_t gemm_multiply_adds() { return multiply_adds.load(std::memory_order_relaxed); }
 
 void init_uniform(torch::nn::Module& module, at::Generator& gen) {
   torch::NoGradGuard no_grad;

@@ -23,4 +23,8 @@ at::Tensor linear(const at::Tensor& x, const at::Tensor& weight, const at::Tenso
 // from their seed, no global RNG).
 void init_uniform(torch::nn::Module& module, at::Generator& gen);
 
+// Multiply-adds done by linear()'s GEMMs in this process so far, forward and backward, on every
+// thread: the learners' arithmetic, from which the throughput benchmark states the loop's floor.
+int64_t gemm_multiply_adds();
+
 }  // namespace lagea::learn

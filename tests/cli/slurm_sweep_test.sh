@@ -4,7 +4,8 @@
 # preempted with `scancel --signal=USR1 --batch`, checkpoints, is requeued (Restarts=1) and
 # resumes, and its eval.csv, metrics.csv and summary.json equal those of the same run trained
 # locally without interruption, except the fields that are wall-clock or where it ran: the
-# wall_s/sps columns, and summary.json's run_dir, resumed_from, wall_s and steps_per_s.
+# wall_s/sps/time_* columns, and summary.json's run_dir, resumed_from, wall_s, steps_per_s,
+# ms_per_step and gemm_multiply_adds_per_step.
 # Also --dry-run (no Slurm needed), and the bad inputs: no sbatch on PATH, an unreachable
 # controller, an unknown partition and a sweep directory made by another plan, each one line
 # and exit status 2.

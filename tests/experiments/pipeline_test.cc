@@ -18,6 +18,7 @@
 #include "experiments/feedback_channel.h"
 #include "experiments/frame_encoder.h"
 #include "experiments/method_runner.h"
+#include "experiments/stage_clock.h"
 #include "experiments/trainer.h"
 #include "learn/sac.h"
 #include "net/test_server.h"
@@ -471,6 +472,18 @@ TEST_P(EveryMethod, TrainsThreeEpisodesWithFiniteLosses) {
   learn::ArchiveReader checkpoint(RunDir{run.result.run_dir}.latest_checkpoint().string());
   EXPECT_EQ(checkpoint.has("plain.sac"), relay);
   if (relay) EXPECT_EQ(run.column("relay_active").back(), 1.0);
+  // the time breakdown of the last episode: the stages this method has took time, the others none
+  bool frames = GetParam() != "sac";
+  EXPECT_GT(run.column("time_physics_ms").back(), 0.0);
+  EXPECT_GT(run.column("time_sac_ms").back(), 0.0);
+  EXPECT_EQ(run.column("time_render_ms").back() > 0.0, frames);
+  EXPECT_EQ(run.column("time_encode_ms").back() > 0.0, frames);
+  EXPECT_EQ(run.column("time_plain_sac_ms").back() > 0.0, relay);  // train.overlap_plain
+  if (GetParam() == "lagea") EXPECT_GT(run.column("time_heads_ms").back(), 0.0);
+  std::map<std::string, double> session(run.result.ms_per_step.begin(),
+                                        run.result.ms_per_step.end());
+  EXPECT_EQ(session.size(), StageClock::columns().size());
+  EXPECT_GT(session["sac"], 0.0);
   // the method's own columns, and no other method's
   EXPECT_EQ(std::ranges::count(run.metrics.header, "r_goal"), GetParam() == "lagea" ? 1 : 0);
   bool feedback = GetParam() == "lagea";

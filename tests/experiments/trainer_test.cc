@@ -5,9 +5,11 @@
 
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "experiments/launch.h"
+#include "experiments/stage_clock.h"
 #include "point_mass.h"
 #include "run_columns.h"
 
@@ -117,6 +119,24 @@ TEST_F(TrainerTest, WritesEveryRunDirectoryFile) {
   EXPECT_EQ(eval.rows[2][eval.column("step")], 250);
   EXPECT_NE(read_file(dir.summary()).find("\"steps\": 250"), std::string::npos);
   EXPECT_NE(read_file(dir.config()).find("batch_size = 16"), std::string::npos);
+}
+
+// The main thread's stages add up to the episode's wall time (sps), so the breakdown accounts
+// for where a step's time goes; summary.json has the session's breakdown.
+TEST_F(TrainerTest, StageTimesAddUpToTheEpisodesWallTime) {
+  RunDir dir{root_ / "run"};
+  run(dir.root, 250);
+  CsvTable m = read_csv(dir.metrics());
+  const auto& stages = StageClock::columns();
+  for (size_t row = 0; row < m.rows.size(); ++row) {
+    double sum = 0;
+    for (size_t i = 0; i < StageClock::kStages; ++i) sum += m.rows[row][m.column(stages[i])];
+    double wall_ms = 1000.0 / m.rows[row][m.column("sps")];
+    EXPECT_NEAR(sum, wall_ms, 0.05 + 0.25 * wall_ms) << "episode " << row;
+  }
+  auto summary = nlohmann::json::parse(read_file(dir.summary()));
+  EXPECT_GT(summary["ms_per_step"]["sac"].get<double>(), 0.0);
+  EXPECT_EQ(summary["ms_per_step"].size(), stages.size());
 }
 
 TEST_F(TrainerTest, ResumeContinuesBitIdentically) {
