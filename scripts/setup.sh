@@ -23,6 +23,7 @@ packages=(
   libcpp-httplib-dev libeigen3-dev libtomlplusplus-dev
   libgtest-dev libgmock-dev libbenchmark-dev zlib1g-dev
   clang libclang-rt-14-dev clang-format-14
+  libprotobuf-dev protobuf-compiler python3-protobuf gnuplot-nox
 )
 if [ "$with_slurm" -eq 1 ]; then packages+=(slurm-wlm munge); fi
 sudo=""

@@ -30,6 +30,7 @@ Command probe_reward_command();
 Command train_command();
 Command eval_command();
 Command plot_command();
+Command episode_card_command();
 Command reflect_command();
 Command sweep_command();
 

@@ -15,6 +15,7 @@ const std::vector<Command>& commands() {
       train_command(),
       eval_command(),
       plot_command(),
+      episode_card_command(),
       reflect_command(),
       sweep_command(),
   };

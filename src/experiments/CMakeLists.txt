@@ -3,5 +3,12 @@ add_library(lagea_experiments agents.cc evaluate.cc feedback_channel.cc frame_en
             reward_probe.cc reward_probe_report.cc run_config.cc run_dir.cc run_logs.cc
             side_thread.cc slurm.cc stop_signals.cc subprocess.cc sweep.cc sweep_plan_file.cc
             sweep_status.cc train_env.cc trainer.cc trainer_state.cc where_ran.cc)
+# what a run shows its watchers: TensorBoard event files, gnuplot figures, episode cards
+target_sources(lagea_experiments PRIVATE episode_card.cc episode_traces.cc event_file.cc
+               gnuplot.cc scalar_tags.cc tfrecord.cc)
+protobuf_generate_cpp(TENSORBOARD_SRCS TENSORBOARD_HDRS tensorboard.proto)
+target_sources(lagea_experiments PRIVATE ${TENSORBOARD_SRCS})
+target_include_directories(lagea_experiments PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(lagea_experiments PUBLIC lagea_learn lagea_env lagea_shaping lagea_encoders
-                      lagea_feedback nlohmann_json::nlohmann_json PRIVATE ${TORCH_LIBRARIES})
+                      lagea_feedback lagea_net nlohmann_json::nlohmann_json
+                      PRIVATE ${TORCH_LIBRARIES} protobuf::libprotobuf)

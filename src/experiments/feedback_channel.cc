@@ -59,13 +59,15 @@ void FeedbackChannel::record(TrainEnv& env, const env::StepInfo& info) {
   recorder_.add(info, &frame);
 }
 
-void FeedbackChannel::end_episode(const EpisodeRows& rows, shaping::Episode episode,
-                                  learn::ReplayBuffer& buffer) {
+shaping::KeyFrames FeedbackChannel::end_episode(const EpisodeRows& rows, shaping::Episode episode,
+                                                learn::ReplayBuffer& buffer) {
   Pending pending{rows.first_row, {}, {}};
+  shaping::KeyFrames keys;
   if (key_frames_by_vlm_) {
     pending.episode = std::move(episode);
   } else {
-    pending.weights = method_.on_episode_end(episode).weights;
+    keys = method_.on_episode_end(episode);
+    pending.weights = keys.weights;
   }
   if (async_->submit(static_cast<uint64_t>(rows.episode), recorder_.take())) {
     pending_.emplace(rows.episode, std::move(pending));
@@ -76,6 +78,7 @@ void FeedbackChannel::end_episode(const EpisodeRows& rows, shaping::Episode epis
   }
   apply_through(rows.episode - delivery_.lag, buffer);
   warn_if_failing();
+  return keys;
 }
 
 void FeedbackChannel::warn_if_failing() {

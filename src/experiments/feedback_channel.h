@@ -100,8 +100,10 @@ class FeedbackChannel {
   // After every env step: its privileged state (and for a VLM, at sampled steps, a frame).
   void record(TrainEnv& env, const env::StepInfo& info);
   // The episode ended: the method's key frames (now, or on delivery in vlm mode), the reflection
-  // requested, and every reflection now due written into its episode's rows.
-  void end_episode(const EpisodeRows& rows, shaping::Episode episode, learn::ReplayBuffer& buffer);
+  // requested, and every reflection now due written into its episode's rows. Returns the key
+  // frames (none in vlm mode, where they wait for the reflection).
+  shaping::KeyFrames end_episode(const EpisodeRows& rows, shaping::Episode episode,
+                                 learn::ReplayBuffer& buffer);
   // Before a checkpoint: every submitted reflection arrives and is logged; none is applied early,
   // so a resumed run applies them at the same episode ends as one that never stopped.
   void drain();

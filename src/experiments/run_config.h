@@ -10,6 +10,7 @@
 #include "encoders/image_encoder.h"
 #include "encoders/text_encoder.h"
 #include "env/environment.h"
+#include "experiments/episode_card.h"
 #include "experiments/feedback_channel.h"
 #include "experiments/frame_encoder.h"
 #include "feedback/config.h"
@@ -81,6 +82,7 @@ struct RunConfig {
   encoders::TextEncoderConfig text_encoder;
   feedback::FeedbackConfig feedback;
   shaping::ShapingConfig shaping;
+  CardConfig cards;  // episode cards (episode_card.h)
 
   template <class V>
   void visit(V& v) {
@@ -95,6 +97,7 @@ struct RunConfig {
     v.section("text_encoder", text_encoder);
     v.section("feedback", feedback);
     v.section("shaping", shaping);
+    v.section("cards", cards);
     // keys of earlier versions, so an old config file or script gets a pointer, not a dead end
     v.renamed("hook.camera", "frames.camera");
     v.renamed("hook.frame_size", "frames.size");

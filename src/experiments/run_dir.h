@@ -1,9 +1,12 @@
 // A run directory and the append-only CSV logs in it:
 //   config.toml   the effective configuration      metrics.csv  one row per training episode
 //   eval.csv      one row per evaluation           summary.json the run's outcome
-//   curve.png     learning curve                   checkpoints/latest.ckpt
+//   curves.png/.svg learning curves (plot.h)       checkpoints/latest.ckpt
 //   feedback.jsonl one line per reflection           .lock        held by the process training it
 //   where.jsonl   one line per session: host, Slurm ids (where_ran.h)
+//   events.out.tfevents.<time>.<host>  TensorBoard, one per session (event_file.h)
+//   episodes.jsonl one line per episode: seed, actions, key frames (episode_traces.h)
+//   cards/episode_<N>.png  what the feedback saw in episode N (episode_card.h)
 #pragma once
 
 #include <cstdint>
@@ -21,7 +24,10 @@ struct RunDir {
   std::filesystem::path metrics() const { return root / "metrics.csv"; }
   std::filesystem::path eval() const { return root / "eval.csv"; }
   std::filesystem::path summary() const { return root / "summary.json"; }
-  std::filesystem::path curve() const { return root / "curve.png"; }
+  std::filesystem::path curves_png() const { return root / "curves.png"; }
+  std::filesystem::path curves_svg() const { return root / "curves.svg"; }
+  std::filesystem::path episodes() const { return root / "episodes.jsonl"; }
+  std::filesystem::path cards() const { return root / "cards"; }
   std::filesystem::path checkpoints() const { return root / "checkpoints"; }
   std::filesystem::path latest_checkpoint() const { return checkpoints() / "latest.ckpt"; }
   std::filesystem::path feedback() const { return root / "feedback.jsonl"; }

@@ -1,6 +1,8 @@
-// A run's two CSV logs: metrics.csv (one row per episode: its return and success, the means of
-// SAC's and the method's statistics over its updates, the feedback counts, steps/s) and eval.csv
-// (one row per evaluation). A resumed run cuts both back to the checkpoint's sizes.
+// A run's logs of numbers: metrics.csv (one row per episode: its return and success, the means of
+// SAC's and the method's statistics over its updates, the feedback counts, steps/s), eval.csv
+// (one row per evaluation), and the same rows as scalars in this session's TensorBoard event
+// file (tags by scalar_tags.h), which starts with the config as text. A resumed run cuts the CSVs
+// back to the checkpoint's sizes and the earlier event files to the checkpoint's steps.
 #pragma once
 
 #include <filesystem>
@@ -9,6 +11,7 @@
 #include <vector>
 
 #include "experiments/evaluate.h"
+#include "experiments/event_file.h"
 #include "experiments/run_dir.h"
 #include "experiments/trainer_state.h"
 
@@ -16,10 +19,11 @@ namespace lagea::experiments {
 
 class RunLogs {
  public:
-  // `stat_columns`: the method's columns, then the feedback channel's. New logs, or with
-  // `state`, the logs of a resumed run cut back to state.metrics_bytes / eval_bytes.
+  // `stat_columns`: the method's columns, then the feedback channel's; `config_toml`: the
+  // run's config.toml. New logs (earlier event files removed), or with `state`, the logs of a
+  // resumed run cut back to state.metrics_bytes / eval_bytes and its step.
   RunLogs(const RunDir& dir, const std::vector<std::string>& stat_columns,
-          const TrainerState* state = nullptr);
+          const std::string& config_toml, const TrainerState* state = nullptr);
 
   // The finished episode of `state`, which took `seconds` of wall time.
   void episode(const TrainerState& state, double seconds);
@@ -29,6 +33,8 @@ class RunLogs {
 
  private:
   std::unique_ptr<CsvLog> metrics_, eval_;
+  std::vector<std::string> metrics_tags_, eval_tags_;  // per column; "" for the step
+  std::unique_ptr<EventFile> events_;
 };
 
 }  // namespace lagea::experiments

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -54,5 +55,7 @@ class TrainEnv {
 
 // A task of any registered family through env::Environment.
 std::unique_ptr<TrainEnv> make_task_env(const env::EnvConfig& config);
+// What makes the loop's environments (make_task_env, or a test's toy task).
+using EnvFactory = std::function<std::unique_ptr<TrainEnv>(const env::EnvConfig&)>;
 
 }  // namespace lagea::experiments

@@ -10,6 +10,8 @@
 #include "core/error.h"
 #include "core/rng_streams.h"
 #include "experiments/agents.h"
+#include "experiments/episode_card.h"
+#include "experiments/episode_traces.h"
 #include "experiments/feedback_channel.h"
 #include "experiments/frame_encoder.h"
 #include "experiments/method_runner.h"
@@ -121,9 +123,11 @@ class Trainer {
       resume();
     } else {
       // a restarted run rewrites every log; feedback.jsonl alone is appended to
-      if (options_.restart) fs::remove(dir_.feedback());
-      write_file_atomic(dir_.config(), to_toml(config_));
-      logs_.emplace(dir_, stat_columns(method_));
+      if (options_.restart) fs::remove(dir_.feedback()), fs::remove_all(dir_.cards());
+      std::string toml = to_toml(config_);
+      write_file_atomic(dir_.config(), toml);
+      logs_.emplace(dir_, stat_columns(method_), toml);
+      traces_.emplace(dir_.episodes());
       start_episode();
     }
     resumed_from_ = state_.step;
@@ -138,7 +142,7 @@ class Trainer {
     progress_.finish();
     TrainResult result = state_.result(dir_.root, resumed_from_, interrupted, wall_s());
     write_file_atomic(dir_.summary(), summary_json(result, config_));
-    plot_run(dir_.root, dir_.curve());
+    plot_finished_run(dir_);
     return result;
   }
 
@@ -204,17 +208,35 @@ class Trainer {
   void end_episode() {
     if (state_.diverged) warn_divergence(state_);
     EpisodeRows rows{state_.episode, state_.episode_first_row, state_.episode_step};
+    shaping::KeyFrames keys;
     if (feedback_) {
-      feedback_->end_episode(rows, frames_->episode(), buffer_);  // key frames + reflection
+      keys = feedback_->end_episode(rows, frames_->episode(), buffer_);  // key frames + reflection
       const FeedbackChannel::Counts& c = feedback_->totals();
       progress_.feedback(c.delivered, c.repaired, c.failed, c.late);
     } else if (frames_) {
-      method_.method().on_episode_end(frames_->episode());  // success EMA, stores, relay
+      keys = method_.method().on_episode_end(frames_->episode());  // success EMA, stores, relay
     }
     logs_->episode(state_, std::chrono::duration<double>(Clock::now() - episode_start_).count());
+    traces_->write({state_.episode, state_.step, state_.episode_seed, env_->action_dim(),
+                    episode_actions_, std::move(keys)});
+    draw_card();
     progress_.episode(state_.success_final);
     ++state_.episode;
     start_episode();
+  }
+
+  // The card of the episode whose reflection entered its rows just now (with feedback, the one
+  // delivery.lag before; else the one that ended), every cards.every episodes. A card is a
+  // picture: one that cannot be drawn is a note, not a failed run.
+  void draw_card() {
+    int64_t episode = state_.episode - (feedback_ ? config_.delivery.lag : 0);
+    if (config_.cards.every == 0 || episode < 0 || episode % config_.cards.every != 0) return;
+    try {
+      write_episode_card(dir_.root, episode, {}, options_.make_env);
+    } catch (const Error& e) {
+      fmt::print(stderr, "lagea: note: the card of episode {} was not drawn ({})\n", episode,
+                 e.what());
+    }
   }
 
   void start_episode() {
@@ -271,7 +293,8 @@ class Trainer {
     if (feedback_) feedback_->restore(in);
     method_.restore(in);
     obs_ = replay_episode(*env_, state_, episode_actions_, saved_obs, dir_);
-    logs_.emplace(dir_, stat_columns(method_), &state_);
+    logs_.emplace(dir_, stat_columns(method_), to_toml(config_), &state_);
+    traces_.emplace(dir_.episodes(), state_.episode);
     wall_before_ = state_.wall_s;
   }
 
@@ -299,6 +322,7 @@ class Trainer {
   Rng rng_;
   TrainerState state_;
   std::optional<RunLogs> logs_;
+  std::optional<EpisodeTraces> traces_;
   Progress progress_;
   Clock::time_point session_start_, episode_start_;
   double wall_before_ = 0;  // wall time of earlier sessions of this run

@@ -19,8 +19,6 @@
 
 namespace lagea::experiments {
 
-using EnvFactory = std::function<std::unique_ptr<TrainEnv>(const env::EnvConfig&)>;
-
 struct TrainOptions {
   RunConfig config;
   std::filesystem::path run_dir;

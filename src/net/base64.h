@@ -4,9 +4,14 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace lagea::net {
 
 std::string base64_encode(std::span<const uint8_t> bytes);
+// The bytes of padded or unpadded base64 text; throws lagea::Error for a character outside
+// the alphabet.
+std::vector<uint8_t> base64_decode(std::string_view text);
 
 }  // namespace lagea::net

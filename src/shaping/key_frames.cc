@@ -115,7 +115,7 @@ KeyFrames episode_key_frames(const std::vector<float>& s, const KeyFrameConfig& 
                              const std::vector<int>& vlm_indices) {
   int steps = static_cast<int>(s.size());
   const std::string& mode = config.mode;
-  if (mode == "uniform") return {{}, std::vector<float>(steps, 1.0f)};
+  if (mode == "uniform") return {{}, std::vector<float>(steps, 1.0f), s};
   std::vector<int> keys;
   if (mode == "random")
     keys = random_key_frames(steps, config.max_frames, rng);
@@ -126,7 +126,7 @@ KeyFrames episode_key_frames(const std::vector<float>& s, const KeyFrameConfig& 
   else if (mode != "saliency")
     fail("key_frames.mode '{}' is not a known mode", mode);
   if (keys.empty()) keys = select_key_frames(saliency(s, config), config.max_frames);
-  return {keys, triangular_weights(steps, keys, config.half_window, config.floor)};
+  return {keys, triangular_weights(steps, keys, config.half_window, config.floor), s};
 }
 
 }  // namespace lagea::shaping

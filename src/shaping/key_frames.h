@@ -29,8 +29,9 @@ std::vector<float> triangular_weights(int steps, const std::vector<int>& keys, i
                                       float floor);
 
 struct KeyFrames {
-  std::vector<int> indices;    // chosen key frames, ascending (empty in uniform mode)
-  std::vector<float> weights;  // (T) unit-mean per-step weights w^_t
+  std::vector<int> indices;       // chosen key frames, ascending (empty in uniform mode)
+  std::vector<float> weights;     // (T) unit-mean per-step weights w^_t
+  std::vector<float> similarity;  // (T) the goal-similarity curve s_t they came from
 };
 
 // The configured mode over one episode. `vlm_indices` (step indices the VLM cited) are used in

@@ -25,3 +25,15 @@ add_test(NAME cli.SlurmSweepRequeuesAPreemptedRunThatEndsAsAnUninterruptedOne
                  ${CMAKE_BINARY_DIR}/test-tmp/slurm_sweep_test)
 set_tests_properties(cli.SlurmSweepRequeuesAPreemptedRunThatEndsAsAnUninterruptedOne
                      PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+
+# A run directory's event files read back by an independent parser (Debian's protoc and
+# python3-protobuf on the same .proto; Debian's own python3, which has the package, not one
+# earlier on PATH), across a --resume; then its figures: curves at the end of training, episode
+# cards during training and from `lagea episode-card`.
+find_program(LAGEA_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME cli.EventFilesReadBackIndependentlyAcrossAResumeAndFiguresDrawn
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/event_file_test.sh $<TARGET_FILE:lagea>
+                 ${LAGEA_DEBIAN_PYTHON} ${Protobuf_PROTOC_EXECUTABLE}
+                 ${CMAKE_SOURCE_DIR}/src/experiments ${CMAKE_BINARY_DIR}/test-tmp/event_file_test)
+set_tests_properties(cli.EventFilesReadBackIndependentlyAcrossAResumeAndFiguresDrawn
+                     PROPERTIES TIMEOUT 300)

@@ -439,7 +439,7 @@ LoopRun run_loop(const LoopCase& c, int64_t steps) {
   TrainResult result = train(std::move(o));
   RunDir run{dir};
   for (const auto& f :
-       {run.config(), run.metrics(), run.summary(), run.curve(), run.latest_checkpoint()}) {
+       {run.config(), run.metrics(), run.summary(), run.curves_png(), run.latest_checkpoint()}) {
     EXPECT_TRUE(fs::exists(f)) << f;
   }
   fs::path log = dir / "feedback.jsonl";

@@ -106,7 +106,7 @@ TEST_F(TrainerTest, WritesEveryRunDirectoryFile) {
   TrainResult r = run(dir.root, 250);
   EXPECT_EQ(r.steps, 250);
   EXPECT_EQ(r.episodes, 12);  // 20-step episodes
-  for (const auto& f : {dir.config(), dir.metrics(), dir.eval(), dir.summary(), dir.curve(),
+  for (const auto& f : {dir.config(), dir.metrics(), dir.eval(), dir.summary(), dir.curves_png(),
                         dir.latest_checkpoint()}) {
     EXPECT_TRUE(fs::exists(f)) << f;
   }
@@ -250,7 +250,7 @@ TEST(TrainReach, ShortRunThroughTheCommandPathWritesEveryFile) {
   EXPECT_EQ(r.steps, 600);
   EXPECT_EQ(r.episodes, 1);  // 500-step episodes
   RunDir dir{root};
-  for (const auto& f : {dir.config(), dir.metrics(), dir.eval(), dir.summary(), dir.curve(),
+  for (const auto& f : {dir.config(), dir.metrics(), dir.eval(), dir.summary(), dir.curves_png(),
                         dir.latest_checkpoint()}) {
     EXPECT_TRUE(std::filesystem::exists(f)) << f;
   }
