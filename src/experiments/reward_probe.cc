@@ -73,16 +73,22 @@ std::vector<ScoredEpisode> scored(const std::vector<const ProbeEpisode*>& episod
   return out;
 }
 
-// Task progress itself and uniform noise: the probe's calibration, ~1 and ~0.5 AUC.
+// Task progress, its change per step and uniform noise: the probe's calibration (a potential
+// should score like the first, a delta reward like the second, nothing should score below noise).
 VariantScores reference_scores(const std::vector<const ProbeEpisode*>& heldout, Rng& rng) {
-  std::vector<ScoredEpisode> progress = scored(heldout), noise = progress;
+  std::vector<ScoredEpisode> progress = scored(heldout), change = progress, noise = progress;
   for (size_t i = 0; i < heldout.size(); ++i) {
-    progress[i].signal = heldout[i]->progress;
-    for (int t = 0; t < heldout[i]->steps(); ++t) noise[i].signal.push_back(rng.uniform(0, 1));
+    const std::vector<double>& p = heldout[i]->progress;
+    progress[i].signal = p;
+    for (size_t t = 0; t < p.size(); ++t) {
+      change[i].signal.push_back(t == 0 ? 0.0 : p[t] - p[t - 1]);
+      noise[i].signal.push_back(rng.uniform(0, 1));
+    }
   }
-  return {"reference",
-          "task progress (the dense reward) and uniform noise: the scale's two ends",
-          {score_signal("task_progress", progress), score_signal("random", noise)}};
+  return {.variant = "reference",
+          .what = "task progress (the dense reward), its change per step, uniform noise",
+          .signals = {score_signal("task_progress", progress),
+                      score_signal("task_progress_change", change), score_signal("random", noise)}};
 }
 
 RunConfig variant_config(const RunConfig& base, const ProbeVariant& v) {
@@ -140,18 +146,30 @@ const std::vector<ProbeVariant>& probe_variants() {
       {"furl", "furl", {}, "FuRL: projection heads trained by its goal ranking"},
       {"furl-no-goal", "furl-no-goal", {}, "FuRL without the goal image"},
       {"lagea", "lagea", {}, "LaGEA as configured"},
-      {"lagea/no-key-frames", "lagea", {"shaping.key_frames.mode=uniform"},
+      {"lagea/no-key-frames",
+       "lagea",
+       {"shaping.key_frames.mode=uniform"},
        "key-frame ablation: every weight 1"},
-      {"lagea/random-key-frames", "lagea", {"shaping.key_frames.mode=random"},
+      {"lagea/random-key-frames",
+       "lagea",
+       {"shaping.key_frames.mode=random"},
        "key frames at random steps"},
-      {"lagea/even-key-frames", "lagea", {"shaping.key_frames.mode=even"},
+      {"lagea/even-key-frames",
+       "lagea",
+       {"shaping.key_frames.mode=even"},
        "key frames evenly spaced (the paper's 'uniform' key frames)"},
-      {"lagea/free-form", "lagea", {"feedback.mode=freeform"},
+      {"lagea/free-form",
+       "lagea",
+       {"feedback.mode=freeform"},
        "feedback quality ablation: free text, no schema"},
-      {"lagea/no-alignment", "lagea", {"shaping.heads.train=false"},
+      {"lagea/no-alignment",
+       "lagea",
+       {"shaping.heads.train=false"},
        "no feedback alignment: frozen random heads"},
       {"lagea/fixed-rho", "lagea", {"shaping.rho.adaptive=false"}, "keep all, drop adaptive rho"},
-      {"lagea/no-delta", "lagea", {"shaping.reward.absolute=true"},
+      {"lagea/no-delta",
+       "lagea",
+       {"shaping.reward.absolute=true"},
        "absolute similarities instead of temporal deltas"},
   };
   return table;

@@ -38,8 +38,8 @@ class RewardProbe : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     learn::set_torch_threads(1);
-    RewardProbeConfig probe{.epsilons = {0, 1}, .train_episodes = 2, .heldout_episodes = 5,
-                            .updates = 20};
+    RewardProbeConfig probe{
+        .epsilons = {0, 1}, .train_episodes = 2, .heldout_episodes = 5, .updates = 20};
     dir_ = fs::temp_directory_path() / "lagea_reward_probe_test";
     result_ = new RewardProbeResult(
         probe_rewards(tiny_config(), probe, {"liv", "lagea"}, dir_ / "feedback"));
@@ -72,6 +72,7 @@ TEST_F(RewardProbe, TaskProgressScoresOneAndNoiseScoresChance) {
   EXPECT_NEAR(progress.step_progress, 1.0, 1e-9);
   EXPECT_GT(progress.spearman_quality, 0.8);
   EXPECT_GT(progress.auc, 0.9);
+  EXPECT_NEAR(signal(result_->rows[0], "task_progress_change").step_delta, 1.0, 1e-9);
   const SignalScore& noise = signal(result_->rows[0], "random");
   EXPECT_NEAR(noise.auc, 0.5, 0.05);
   EXPECT_LT(std::abs(noise.spearman_quality), 0.6);
