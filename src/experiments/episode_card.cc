@@ -21,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-constexpr int kGap = 4;            // white pixels between the strip's frames
+constexpr int kGap = 4;             // white pixels between the strip's frames
 constexpr size_t kLineChars = 150;  // text lines wrap here at the card's font size
 
 // The feedback.jsonl line of `episode`, if one was logged.
@@ -94,12 +94,13 @@ std::string provenance_text(const json& p) {
 std::vector<std::string> reflection_text(const std::optional<json>& line, int64_t episode,
                                          const std::string& method) {
   if (!line) {
-    return {fmt::format("No reflection logged for episode {} (method {}: feedback methods log "
-                        "one per episode to feedback.jsonl)",
-                        episode, method)};
+    return {
+        fmt::format("No reflection logged for episode {} (method {}: feedback methods log "
+                    "one per episode to feedback.jsonl)",
+                    episode, method)};
   }
-  std::vector<std::string> out = {
-      "Reflection from " + provenance_text(line->value("provenance", json::object()))};
+  std::vector<std::string> out = {"Reflection from " +
+                                  provenance_text(line->value("provenance", json::object()))};
   auto add = [&out](const std::string& label, const std::string& text) {
     for (const auto& l : wrapped(label + ": " + text)) out.push_back(l);
   };
@@ -109,10 +110,10 @@ std::vector<std::string> reflection_text(const std::optional<json>& line, int64_
   }
   const json& r = line->at("reflection");
   const json& error = r.at("primary_error");
-  add("Outcome", fmt::format("{} (confidence {})", r.value("outcome", "?"),
-                             r.value("confidence", 0.0)));
-  add("Primary error", fmt::format("{}: {}", error.value("code", "?"),
-                                   error.value("explanation", "")));
+  add("Outcome",
+      fmt::format("{} (confidence {})", r.value("outcome", "?"), r.value("confidence", 0.0)));
+  add("Primary error",
+      fmt::format("{}: {}", error.value("code", "?"), error.value("explanation", "")));
   auto factors = r.value("secondary_factors", std::vector<std::string>{});
   add("Secondary factors", factors.empty() ? "none" : fmt::format("{}", fmt::join(factors, ", ")));
   add("Suggested fix", r.value("suggested_fix", ""));
@@ -138,9 +139,9 @@ std::string strip_marks(const Replay& r, const std::vector<int>& keys,
     bool cite = std::count(cited.begin(), cited.end(), step) > 0;
     tics.push_back(fmt::format("'{}' {}", step, x0 + r.height / 2));
     if (!key && !cite) continue;
-    out += fmt::format(
-        "set object rect from {},0 to {},{} front fs empty border lc rgb '{}' lw 5\n", x0,
-        x0 + r.height, r.height, key ? "#d62728" : "#ff7f0e");
+    out +=
+        fmt::format("set object rect from {},0 to {},{} front fs empty border lc rgb '{}' lw 5\n",
+                    x0, x0 + r.height, r.height, key ? "#d62728" : "#ff7f0e");
   }
   return out + fmt::format("set xtics ({}) scale 0 rotate by 45 right\n", fmt::join(tics, ", "));
 }
@@ -155,9 +156,11 @@ std::string strip_panel(const Replay& r, const fs::path& pixels, const std::vect
              "border\n",
              r.width, r.height) +
          strip_marks(r, keys, cited) +
-         fmt::format("plot {} binary array=({},{}) flipy format='%uchar' with rgbimage "
-                     "notitle\nunset object\nset size noratio\nset border\nset xtics auto norotate scale 1\n",
-                     gnuplot_quote(pixels.string()), r.width, r.height);
+         fmt::format(
+             "plot {} binary array=({},{}) flipy format='%uchar' with rgbimage "
+             "notitle\nunset object\nset size noratio\nset border\nset xtics auto norotate scale "
+             "1\n",
+             gnuplot_quote(pixels.string()), r.width, r.height);
 }
 
 // Success intervals shaded, key frames as red lines, s_t on the left axis, w_t on the right.
@@ -177,26 +180,29 @@ std::string curve_panel(const EpisodeTrace& t, const Replay& r) {
     }
   }
   for (int k : t.key_frames.indices) {
-    out += fmt::format("set arrow from {},graph 0 to {},graph 1 nohead lc rgb '#d62728' dt 2\n",
-                       k, k);
+    out +=
+        fmt::format("set arrow from {},graph 0 to {},graph 1 nohead lc rgb '#d62728' dt 2\n", k, k);
   }
   const auto& kf = t.key_frames;
   std::vector<std::string> items;
   if (!kf.similarity.empty()) {
-    items.push_back("$similarity using 1:2 with lines lw 2 lc rgb '#1f77b4' title 'goal "
-                    "similarity s_t'");
+    items.push_back(
+        "$similarity using 1:2 with lines lw 2 lc rgb '#1f77b4' title 'goal "
+        "similarity s_t'");
   }
   if (!kf.weights.empty()) {
-    items.push_back("$weights using 1:2 axes x1y2 with lines lw 2 lc rgb '#ff7f0e' title "
-                    "'weight w_t (right axis)'");
+    items.push_back(
+        "$weights using 1:2 axes x1y2 with lines lw 2 lc rgb '#ff7f0e' title "
+        "'weight w_t (right axis)'");
   }
   if (items.empty()) {
-    out += "set label 'this method has no goal-similarity curve or key frames' at graph 0.5,"
-           "graph 0.5 center\n";
+    out +=
+        "set label 'this method has no goal-similarity curve or key frames' at graph 0.5,"
+        "graph 0.5 center\n";
     items.push_back("1/0 notitle");
   }
-  return out + fmt::format("plot {}\nunset object\nunset arrow\nunset label\n",
-                           fmt::join(items, ", "));
+  return out +
+         fmt::format("plot {}\nunset object\nunset arrow\nunset label\n", fmt::join(items, ", "));
 }
 
 std::string text_panel(const std::vector<std::string>& lines) {
@@ -205,9 +211,9 @@ std::string text_panel(const std::vector<std::string>& lines) {
       "y2label\nunset tics\nunset border\nunset grid\nunset key\nset xrange [0:1]\nset yrange "
       "[0:1]\n";
   for (size_t i = 0; i < lines.size(); ++i) {
-    out += fmt::format("set label {} at graph 0.0,graph {} left font ',{}'\n",
-                       gnuplot_quote(lines[i]), 0.95 - 0.085 * static_cast<double>(i),
-                       i == 0 ? 13 : 12);
+    out +=
+        fmt::format("set label {} at graph 0.0,graph {} left font ',{}'\n", gnuplot_quote(lines[i]),
+                    0.95 - 0.085 * static_cast<double>(i), i == 0 ? 13 : 12);
   }
   return out + "plot 1/0 notitle\n";
 }
@@ -245,8 +251,7 @@ fs::path write_episode_card(const fs::path& run_dir, int64_t episode, fs::path p
       "output {}\n{}{}set multiplot title {} font ',14'\n",
       gnuplot_quote(png.string()), datablock("similarity", trace.key_frames.similarity),
       datablock("weights", trace.key_frames.weights), gnuplot_quote(title));
-  script += strip_panel(r, pixels.path(), trace.key_frames.indices, cited) +
-            curve_panel(trace, r) +
+  script += strip_panel(r, pixels.path(), trace.key_frames.indices, cited) + curve_panel(trace, r) +
             text_panel(reflection_text(line, trace.episode, config.train.method)) +
             "unset multiplot\nunset output\n";
   run_gnuplot(script);

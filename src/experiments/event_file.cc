@@ -60,11 +60,10 @@ std::string serialized(const tb::Event& e) {
 bool trim(tb::Event& event, const std::function<bool(std::string_view, int64_t)>& keep) {
   if (!event.has_summary()) return true;
   auto* values = event.mutable_summary()->mutable_value();
-  values->erase(std::remove_if(values->begin(), values->end(),
-                               [&](const tb::Summary::Value& v) {
-                                 return !keep(v.tag(), event.step());
-                               }),
-                values->end());
+  values->erase(
+      std::remove_if(values->begin(), values->end(),
+                     [&](const tb::Summary::Value& v) { return !keep(v.tag(), event.step()); }),
+      values->end());
   return !values->empty();
 }
 

@@ -39,8 +39,10 @@ void run_gnuplot(const std::string& script) {
 std::string gnuplot_quote(std::string_view text) {
   std::string out = "'";
   for (char c : text) {
-    if (c == '\'') out += "''";
-    else out += c == '\n' ? ' ' : c;  // a newline would end the script line
+    if (c == '\'')
+      out += "''";
+    else
+      out += c == '\n' ? ' ' : c;  // a newline would end the script line
   }
   return out + "'";
 }

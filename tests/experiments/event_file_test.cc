@@ -76,9 +76,8 @@ TEST(EventFile, NamesSortInSessionOrderAndTrimKeepsWhatItIsTold) {
   ASSERT_EQ(files.size(), 2u);
   EXPECT_EQ(files[1], second.path());
   EXPECT_EQ(read_tfrecords(files[0]).size(), 4u);  // version, text, two rows
-  trim_event_files(dir, [](std::string_view tag, int64_t step) {
-    return tag != "eval/b" && step <= 100;
-  });
+  trim_event_files(
+      dir, [](std::string_view tag, int64_t step) { return tag != "eval/b" && step <= 100; });
   EXPECT_EQ(read_tfrecords(files[0]).size(), 3u);  // version, text and the row of step 100
   EXPECT_EQ(read_tfrecords(files[1]).size(), 1u);
 }

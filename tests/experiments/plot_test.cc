@@ -29,8 +29,8 @@ RunDir make_run(const std::string& name, const std::vector<std::string>& columns
   write_file_atomic(dir.config(), to_toml(config));
   std::vector<std::string> header = {"step", "return", "success"};
   header.insert(header.end(), columns.begin(), columns.end());
-  CsvLog metrics(dir.metrics(), header), eval(dir.eval(), {"step", "success", "success_any",
-                                                           "return"});
+  CsvLog metrics(dir.metrics(), header),
+      eval(dir.eval(), {"step", "success", "success_any", "return"});
   for (int e = 1; e <= 20; ++e) {
     std::vector<double> row = {500.0 * e, -400.0 + 10 * e + seed, double(e % 3 == 0)};
     for (size_t c = 0; c < columns.size(); ++c) row.push_back(0.1 * (c + 1) * e + seed);
