@@ -19,9 +19,8 @@ void BM_Linear(benchmark::State& state) {
   at::Tensor x = torch::randn({rows, in}, gen), w = torch::randn({out, in}, gen);
   at::Tensor b = torch::randn({out}, gen);
   for (auto _ : state) benchmark::DoNotOptimize(lagea::learn::linear(x, w, b));
-  state.counters["GMAC/s"] = benchmark::Counter(double(rows * in * out) * 1e-9 *
-                                                    double(state.iterations()),
-                                                benchmark::Counter::kIsRate);
+  state.counters["GMAC/s"] = benchmark::Counter(
+      double(rows * in * out) * 1e-9 * double(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Linear)->Arg(256)->Arg(768)->MinTime(0.5);
 

@@ -6,8 +6,8 @@ namespace lagea::experiments {
 namespace {
 
 const std::array<std::string, StageClock::kStages + StageClock::kSideJobs> kNames = {
-    "act",         "physics", "render",     "encode", "record", "store",     "sample", "reward",
-    "sac",         "wait_heads", "episode_end", "eval", "checkpoint", "heads", "plain_sac"};
+    "act", "physics",    "render",      "encode", "record",     "store", "sample",   "reward",
+    "sac", "wait_heads", "episode_end", "eval",   "checkpoint", "heads", "plain_sac"};
 
 }  // namespace
 
