@@ -20,7 +20,13 @@ const std::vector<std::string>& StageClock::columns() {
   return columns;
 }
 
-void StageClock::lap(Stage stage) {
+StageClock::Clock::time_point StageClock::start() {
+  last_ = Clock::now();
+  episode_ = session_ = {};
+  return last_;
+}
+
+StageClock::Clock::time_point StageClock::lap(Stage stage) {
   Clock::time_point now = Clock::now();
   double s = std::chrono::duration<double>(now - last_).count();
   last_ = now;
@@ -28,6 +34,7 @@ void StageClock::lap(Stage stage) {
   episode_.seconds[i] += s;
   session_.seconds[i] += s;
   if (stage == Stage::kPhysics) ++episode_.steps, ++session_.steps;
+  return now;
 }
 
 void StageClock::side_total(SideJob job, double seconds) {

@@ -42,10 +42,11 @@ class StageClock {
   // metrics.csv's columns: the stages', then the side jobs' ("time_heads_ms", ...).
   static const std::vector<std::string>& columns();
 
-  // Laps are measured from now on (time before it is no stage's).
-  void start() { last_ = Clock::now(); }
-  // The time since the previous lap (or start) went to `stage`.
-  void lap(Stage stage);
+  // Laps are measured from now on: what was lapped before (the set-up's first episode reset)
+  // and the time since are no stage's.
+  Clock::time_point start();
+  // The time since the previous lap (or start) went to `stage`; returns the lap's time.
+  Clock::time_point lap(Stage stage);
   // A side thread's busy seconds so far (cumulative, as SideThread counts them).
   void side_total(SideJob job, double seconds);
 

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <utility>
 
 #include "core/error.h"
 #include "core/rng_streams.h"
@@ -135,8 +136,8 @@ class Trainer {
     resumed_from_ = state_.step;
     record_where_ran(dir_, resumed_from_);
     StopSignals stop;  // a stop request checkpoints and returns at the next step
-    session_start_ = episode_start_ = Clock::now();
-    clock_.start();
+    // the episode's wall time is measured between the clock's laps, so the stages add up to it
+    session_start_ = episode_start_ = clock_.start();
     int64_t multiply_adds = learn::gemm_multiply_adds();
     while (state_.step < config_.train.steps && !stop.requested()) step();
     multiply_adds = learn::gemm_multiply_adds() - multiply_adds;
@@ -249,9 +250,11 @@ class Trainer {
     traces_->write({state_.episode, state_.step, state_.episode_seed, env_->action_dim(),
                     episode_actions_, std::move(keys)});
     draw_card();
-    clock_.lap(Stage::kEpisodeEnd);
-    logs_->episode(state_, std::chrono::duration<double>(Clock::now() - episode_start_).count(),
-                   clock_.end_episode());
+    // from the previous episode's end to this one's: its stages add up to it
+    Clock::time_point end = clock_.lap(Stage::kEpisodeEnd);
+    double seconds =
+        std::chrono::duration<double>(end - std::exchange(episode_start_, end)).count();
+    logs_->episode(state_, seconds, clock_.end_episode());
     progress_.episode(state_.success_final);
     ++state_.episode;
     start_episode();
@@ -278,7 +281,6 @@ class Trainer {
     if (frames_) frames_->reset(*env_);
     if (feedback_) feedback_->reset();
     agents_.begin_episode();
-    episode_start_ = Clock::now();
     clock_.lap(Stage::kEpisodeEnd);
   }
 

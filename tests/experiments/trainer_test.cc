@@ -121,8 +121,8 @@ TEST_F(TrainerTest, WritesEveryRunDirectoryFile) {
   EXPECT_NE(read_file(dir.config()).find("batch_size = 16"), std::string::npos);
 }
 
-// The main thread's stages add up to the episode's wall time (sps), so the breakdown accounts
-// for where a step's time goes; summary.json has the session's breakdown.
+// The main thread's stages add up to the episode's wall time (sps): the breakdown accounts for
+// all of a step's time. summary.json has the session's breakdown.
 TEST_F(TrainerTest, StageTimesAddUpToTheEpisodesWallTime) {
   RunDir dir{root_ / "run"};
   run(dir.root, 250);
@@ -132,7 +132,7 @@ TEST_F(TrainerTest, StageTimesAddUpToTheEpisodesWallTime) {
     double sum = 0;
     for (size_t i = 0; i < StageClock::kStages; ++i) sum += m.rows[row][m.column(stages[i])];
     double wall_ms = 1000.0 / m.rows[row][m.column("sps")];
-    EXPECT_NEAR(sum, wall_ms, 0.05 + 0.25 * wall_ms) << "episode " << row;
+    EXPECT_NEAR(sum, wall_ms, 1e-6 * wall_ms) << "episode " << row;  // one interval, split
   }
   auto summary = nlohmann::json::parse(read_file(dir.summary()));
   EXPECT_GT(summary["ms_per_step"]["sac"].get<double>(), 0.0);
