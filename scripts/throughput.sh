@@ -35,7 +35,8 @@ for m in methods:
             if r["critic_loss"] not in ("", "nan")]
     cols = [c for c in rows[0] if c.startswith("time_")]
     mean = lambda c: sum(float(r[c]) for r in rows) / len(rows)
-    macs = json.load(open(f"{out}/{m}/summary.json"))["gemm_multiply_adds_per_step"]
+    # a binary from before the count (LAGEA=old, for an A/B) has no floor
+    macs = json.load(open(f"{out}/{m}/summary.json")).get("gemm_multiply_adds_per_step", math.nan)
     floor_ms = macs / (gmacs * 1e9) * 1000 / cores
     table[m] = {"sps": mean("sps"), "episodes": len(rows), "macs": macs, "floor": floor_ms,
                 **{c[5:-3]: mean(c) for c in cols}}
@@ -57,6 +58,6 @@ print("arithmetic:")
 for m in methods: table[m]["gmacs"] = table[m]["macs"] / 1e6
 line("  GEMM M multiply-adds", "gmacs", "{:10.0f}")
 line(f"  floor ms ({cores} cores)", "floor")
-for m in methods: table[m]["floor_sps"] = 1000 / table[m]["floor"] if table[m]["floor"] else math.inf
+for m in methods: table[m]["floor_sps"] = 1000 / table[m]["floor"]
 line("  floor env-steps/s", "floor_sps", "{:10.0f}")
 EOF
