@@ -224,7 +224,7 @@ class Trainer {
       clock_.lap(Stage::kSample);
       method_.begin(batch_, state_.step, reward_, method_stats);  // reward; heads start training
       clock_.lap(Stage::kReward);
-      learn::SacStats s = agents_.update(batch_, reward_);  // SAC (+ relay's plain agent)
+      learn::SacStats s = agents_.update(batch_, reward_);  // SAC; waits for the plain agent
       clock_.lap(Stage::kSac);
       method_.finish(method_stats);  // heads done
       clock_.lap(Stage::kWaitHeads);
