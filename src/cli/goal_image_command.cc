@@ -16,14 +16,28 @@ std::string camera_for(const std::string& task, const std::string& requested) {
   return requested.empty() ? tasks::resolve_task_name(task).family->default_camera : requested;
 }
 
+bool is_family(const std::string& name) {
+  for (const tasks::Family* f : tasks::families()) {
+    if (f->name == name) return true;
+  }
+  return false;
+}
+
+std::string described(const env::GoalImage& goal) {
+  if (goal.step == 0) return "posed: the expert did not succeed, the object is put at the goal";
+  return fmt::format("first success at step {}", goal.step);
+}
+
 // `--task all`: one row per variant (fixed with --seed, random with --seed + 1), one column per
-// registered task of every family, in registry order.
+// registered task of every family (or of one: --task fetch), in registry order.
 template <typename Options>
 nlohmann::json contact_sheet(const Options& o, int width, int height) {
   std::vector<render::Image> images;
   nlohmann::json steps = nlohmann::json::array();
+  const auto names =
+      o.env.task == "all" ? tasks::task_names() : tasks::family(o.env.task).task_names();
   for (const char* variant : {"fixed", "random"}) {
-    for (const auto& name : tasks::task_names()) {
+    for (const auto& name : names) {
       env::EnvConfig config = o.env;
       config.task = name;
       config.variant = variant;
@@ -35,11 +49,10 @@ nlohmann::json contact_sheet(const Options& o, int width, int height) {
                        {"seed", config.seed},
                        {"camera", camera_for(name, o.camera)},
                        {"step", goal.step}});
-      std::cerr << fmt::format("{} {} seed {}: first success at step {}\n", name, variant,
-                               config.seed, goal.step);
+      std::cerr << fmt::format("{} {} seed {}: {}\n", name, variant, config.seed, described(goal));
     }
   }
-  render::write_png(env::tile(images, static_cast<int>(tasks::task_names().size())), o.out);
+  render::write_png(env::tile(images, static_cast<int>(names.size())), o.out);
   std::cout << fmt::format("wrote {} ({} goal images)\n", o.out, images.size());
   return {{"out", o.out}, {"images", steps}};
 }
@@ -56,16 +69,19 @@ Command goal_image_command() {
               std::string out = "goal.png";
             };
             auto o = std::make_shared<Options>();
-            add_env_options(sub, o->env);  // --task all: contact sheet of every task and variant
+            add_env_options(sub,
+                            o->env);  // --task all|FAMILY: contact sheet of every task and variant
             add_camera_option(sub, o->camera, "camera name");
             sub.add_option("--size", o->size, "image size WxH")->capture_default_str();
             sub.add_option("--out", o->out, "PNG file to write")->capture_default_str();
             return [o]() -> nlohmann::json {
               auto [width, height] = parse_size(o->size);
-              if (o->env.task == "all") return contact_sheet(*o, width, height);
+              if (o->env.task == "all" || is_family(o->env.task)) {
+                return contact_sheet(*o, width, height);
+              }
               const auto goal = env::goal_image(o->env, o->camera, width, height);
               render::write_png(goal.image, o->out);
-              std::cout << fmt::format("wrote {} (first success at step {})\n", o->out, goal.step);
+              std::cout << fmt::format("wrote {} ({})\n", o->out, described(goal));
               return {{"out", o->out},
                       {"task", o->env.task},
                       {"seed", o->env.seed},

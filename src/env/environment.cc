@@ -91,6 +91,7 @@ Step Environment::step(std::span<const float> action) {
   if (elapsed_ >= horizon()) fail("step() after the {}-step horizon: call reset()", horizon());
   embodiment_->act(*physics_, action);
   const bool diverged = physics_->step(family_->substeps);
+  if (!diverged) embodiment_->after_step(*physics_);
   ++elapsed_;
 
   Step out{.obs = observe(/*first=*/false), .info = make_info()};
@@ -130,8 +131,22 @@ StepInfo Environment::make_info() const {
 
 render::Image Environment::render(const std::string& camera, int width, int height) {
   if (!renderer_) renderer_ = std::make_unique<render::Renderer>(physics_->shared_model());
-  return renderer_->render(physics_->data(), camera.empty() ? default_camera() : camera, width,
-                           height);
+  const std::string& name = camera.empty() ? default_camera() : camera;
+  render::Image image;
+  if (const tasks::View* v = family_->view(name)) {
+    const render::FreeCamera free{v->lookat, v->distance, v->azimuth, v->elevation};
+    renderer_->render(physics_->data(), free, width, height, image);
+  } else {
+    renderer_->render(physics_->data(), name, width, height, image);
+  }
+  return image;
+}
+
+bool Environment::pose_goal() {
+  tasks::Scene s = scene();
+  if (!task_->pose_goal(s, configuration_)) return false;
+  elapsed_ = horizon();
+  return true;
 }
 
 std::vector<float> Environment::expert_action() const {

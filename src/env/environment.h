@@ -87,7 +87,7 @@ class Environment {
   Step step(std::span<const float> action);
 
   const tasks::Family& family() const { return *family_; }
-  int obs_dim() const { return family_->obs_dim; }
+  int obs_dim() const { return tasks::obs_dim(*family_, task_->info()); }
   int action_dim() const { return family_->action_dim; }
   int horizon() const { return family_->horizon; }
   int substeps() const { return family_->substeps; }  // mj_step calls per env step
@@ -102,6 +102,9 @@ class Environment {
   // up, rows top-down. The one function every frame (training, goal images, videos) goes through.
   // Owns a Renderer, created on first use (on the calling thread).
   render::Image render(const std::string& camera, int width, int height);
+  // Poses the current episode's goal as reached, for a goal image (tasks::Task::pose_goal); false
+  // where the task cannot. The episode is over afterwards: reset() before stepping again.
+  bool pose_goal();
   // The scripted expert's action for the current state.
   std::vector<float> expert_action() const;
 

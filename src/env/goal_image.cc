@@ -13,6 +13,8 @@ GoalImage goal_image(const EnvConfig& config, const std::string& camera, int wid
     step = env.step(env.expert_action());
     if (step.info.success) return {env.render(camera, width, height), t};
   }
+  env.reset(static_cast<uint64_t>(config.seed));
+  if (env.pose_goal()) return {env.render(camera, width, height), 0};
   fail("the expert did not reach success on {} (variant {}, seed {}) within {} steps{}",
        env.task().name, env.goal_observable() ? "random" : "fixed", config.seed, env.horizon(),
        step.diverged ? " (the simulation diverged)" : "");

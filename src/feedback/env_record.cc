@@ -13,6 +13,7 @@ EpisodeRecorder::EpisodeRecorder(const tasks::TaskInfo& task, int horizon, int n
     : frame_steps_(frame_steps(horizon, num_frames)) {
   record_.task = task.name;
   record_.instruction = task.instruction;
+  record_.family = task.family;
   record_.goal_for_hand = task.goal_is_for_hand;
   record_.needs_grasp = task.needs_grasp;
   record_.steps.reserve(horizon);

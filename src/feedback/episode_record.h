@@ -33,6 +33,7 @@ struct Frame {
 struct EpisodeRecord {
   std::string task;              // upstream id, e.g. "pick-place-v2"
   std::string instruction;       // the task's language instruction
+  std::string family;            // the task's family ("metaworld", "fetch"): the prompt's examples
   bool needs_grasp = false;      // the task has a body to grasp (pick-place, push, peg...)
   bool goal_for_hand = false;    // the goal is where the hand must go (reach), not the object
   bool success = false;          // the outcome observed in the env (success at any step)

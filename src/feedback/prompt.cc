@@ -46,8 +46,10 @@ Prompt build_prompt(const EpisodeRecord& record, const std::string& history_dige
   } else {
     SchemaLimits limits = limits_for(record);
     p.system = text::kSystem;
-    blocks = {fmt::format("{}\n{}\n{}", text::kFewShotIntro, text::kFewShotFailure,
-                          text::kFewShotSuccess),
+    const bool fetch = record.family == "fetch";
+    blocks = {fmt::format("{}\n{}\n{}", text::kFewShotIntro,
+                          fetch ? text::kFewShotFailureFetch : text::kFewShotFailure,
+                          fetch ? text::kFewShotSuccessFetch : text::kFewShotSuccess),
               episode_lines(record, history_digest),
               taxonomy_lines(),
               fmt::format(fmt::runtime(text::kKeyFrames), arg("first", 0),

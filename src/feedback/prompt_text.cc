@@ -32,6 +32,24 @@ const char* const kFewShotSuccess = R"json({"task": "button-press-topdown-v2", "
  "confidence": 0.9,
  "summary": "The agent succeeded because it moved above the button and pressed it straight down, achieving the goal."})json";
 
+const char* const kFewShotFailureFetch = R"json({"task": "FetchSlide-v4", "outcome": "failure",
+ "primary_error": {"code": "drift_from_goal",
+  "explanation": "The gripper struck the puck too hard and off-centre: it slid past the goal and came to rest to its left."},
+ "secondary_factors": [],
+ "key_frame_indices": [14, 31],
+ "suggested_fix": "Line up behind the puck on the line through the goal and strike it more gently.",
+ "confidence": 0.8,
+ "summary": "The robot failed to slide the puck to the goal because it hit the puck too hard and off its line, so it overshot."})json";
+
+const char* const kFewShotSuccessFetch =
+    R"json({"task": "FetchPickAndPlace-v4", "outcome": "success",
+ "primary_error": {"code": "good_grasp", "explanation": "The fingers closed around the block and held it while the arm lifted it to the goal."},
+ "secondary_factors": [],
+ "key_frame_indices": [12, 27],
+ "suggested_fix": "(n/a)",
+ "confidence": 0.9,
+ "summary": "The robot succeeded because it grasped the block squarely and carried it straight to the goal in the air."})json";
+
 const char* const kEpisode =
     "This episode:\n- task: {task}\n- instruction: {instruction}\n- observed outcome: {outcome} "
     "(as measured by the simulator; do not contradict it)\n- length: {length} steps";

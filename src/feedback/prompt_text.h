@@ -10,8 +10,11 @@ extern const char* const kSystemFreeform;  // role for free-form mode
 extern const char* const kFewShotIntro;
 extern const char* const kFewShotFailure;  // a complete failure reflection (JSON)
 extern const char* const kFewShotSuccess;  // a complete success reflection (JSON)
-extern const char* const kEpisode;         // fmt: {task} {instruction} {outcome} {length}
-extern const char* const kHistory;         // fmt: {digest}
+// The same for Fetch episodes (50 steps, a 7-DoF arm pushing, sliding or carrying a block).
+extern const char* const kFewShotFailureFetch;
+extern const char* const kFewShotSuccessFetch;
+extern const char* const kEpisode;  // fmt: {task} {instruction} {outcome} {length}
+extern const char* const kHistory;  // fmt: {digest}
 extern const char* const kTaxonomyIntro;
 extern const char* const kSuccessCodeIntro;
 extern const char* const kKeyFrames;  // fmt: {first} {last}

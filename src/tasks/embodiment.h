@@ -29,7 +29,10 @@ class Embodiment {
   // Writes one action (the family's action_dim finite values, not yet clipped) into the controls;
   // the environment then steps the physics.
   virtual void act(sim::Physics& physics, std::span<const float> action) = 0;
-  // Writes the observation of the current state into `obs` (the family's obs_dim values).
+  // Runs after each env step's substeps (Fetch: holds blocked fingers closed, as upstream's step
+  // callback does); not after a divergence.
+  virtual void after_step(sim::Physics& /*physics*/) {}
+  // Writes the observation of the current state into `obs` (tasks::obs_dim values).
   // `first`: the episode's first observation (after reset). Hides the goal unless
   // `goal_observable`.
   virtual void observe(const Task& task, const Scene& scene, const Configuration& config,

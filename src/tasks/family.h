@@ -6,6 +6,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -27,6 +28,16 @@ struct TaskName {
   const Family* family = nullptr;
 };
 
+// A camera the family defines by pose (MuJoCo's free camera) rather than as a scene element, so
+// that our scenes and the upstream ones both have it (Fetch: Gymnasium's render view).
+struct View {
+  std::string name;
+  std::array<double, 3> lookat{};
+  double distance = 1;
+  double azimuth = 90;     // degrees
+  double elevation = -30;  // degrees
+};
+
 using TaskFactory = std::unique_ptr<Task> (*)();
 // Binds the family's robot to one environment's physics. `model` is that physics' private,
 // mutable model copy (Meta-World fixes the weld in it). Throws lagea::Error naming a missing
@@ -44,7 +55,8 @@ struct Family {
   int horizon = 0;                   // env steps per episode (then truncated)
   int substeps = 1;                  // mj_step calls per env step (frame skip)
   std::string default_camera;        // training frames, goal images and videos by default
-  std::vector<std::string> cameras;  // every scene of the family has these
+  std::vector<std::string> cameras;  // every scene of the family has these, or they are views
+  std::vector<View> views;           // cameras given by pose; their names are in `cameras` too
   double dense_reward_scale = 1;     // dense reward = scale x the task's shaping in [0, 1]
   std::string upstream_dir;          // sub-folder of --assets holding the upstream scenes
   std::vector<TaskFactory> tasks;    // in listing order
@@ -52,6 +64,11 @@ struct Family {
   NameResolver resolve = nullptr;  // null: canonical names only
 
   std::vector<std::string> task_names() const;
+  const View* view(std::string_view camera) const;  // null for a scene camera
 };
+
+// The observation size of `task` in `family`: the task's own where it sets one. The goal fills
+// the observation's last slots (zeros when hidden) in every family.
+int obs_dim(const Family& family, const TaskInfo& task);
 
 }  // namespace lagea::tasks

@@ -14,11 +14,13 @@ namespace lagea::tasks {
 
 // Each family's folder defines its spec; listing it here makes it built in.
 Family metaworld_family();
+Family fetch_family();
 
 namespace {
 
 constexpr Family (*kBuiltin[])() = {
     metaworld_family,
+    fetch_family,
 };
 
 void validate(const Family& f, const std::vector<std::unique_ptr<const Family>>& known) {
@@ -30,8 +32,14 @@ void validate(const Family& f, const std::vector<std::unique_ptr<const Family>>&
   if (f.tasks.empty() || !f.make_embodiment) {
     fail("family '{}' needs tasks and an embodiment factory", f.name);
   }
-  if (std::find(f.cameras.begin(), f.cameras.end(), f.default_camera) == f.cameras.end()) {
+  const auto listed = [&](const std::string& camera) {
+    return std::find(f.cameras.begin(), f.cameras.end(), camera) != f.cameras.end();
+  };
+  if (!listed(f.default_camera)) {
     fail("family '{}': default camera '{}' is not in its camera list", f.name, f.default_camera);
+  }
+  for (const View& v : f.views) {
+    if (!listed(v.name)) fail("family '{}': view '{}' is not in its camera list", f.name, v.name);
   }
   for (auto factory : f.tasks) {
     const auto task = factory();
@@ -94,6 +102,17 @@ std::vector<std::string> Family::task_names() const {
   std::vector<std::string> names;
   for (auto factory : tasks) names.push_back(factory()->info().name);
   return names;
+}
+
+const View* Family::view(std::string_view camera) const {
+  for (const View& v : views) {
+    if (v.name == camera) return &v;
+  }
+  return nullptr;
+}
+
+int obs_dim(const Family& family, const TaskInfo& task) {
+  return task.obs_dim > 0 ? task.obs_dim : family.obs_dim;
 }
 
 std::vector<const Family*> families() { return store().all(); }

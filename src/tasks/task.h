@@ -13,6 +13,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/rng.h"
@@ -23,14 +24,19 @@ namespace lagea::tasks {
 
 // What a task is, independent of any episode.
 struct TaskInfo {
+  using Qpos = std::vector<std::pair<std::string, std::vector<double>>>;  // joint -> qpos values
   std::string name;               // the family's canonical name, e.g. "reach-v2"
   std::string family;             // the family that lists it, e.g. "metaworld"
   std::string instruction;        // the LaGEA text instruction
   std::string scene;              // our scene, relative to scenes/ (or absolute)
   std::string upstream_scene;     // file in <assets>/<family upstream_dir>/; "" if there is none
-  Vec3 hand_init_pos{};           // where the embodiment puts the hand at reset
+  Vec3 hand_init_pos{};           // where the embodiment puts the hand at reset (its meaning)
   bool goal_is_for_hand = false;  // the goal is where the hand must go (reach), not an object
   bool needs_grasp = false;       // success needs the hand on an object (push, pick-place, peg)
+  int obs_dim = 0;                // observation size where it differs from the family's, else 0
+  // Joint positions the embodiment sets before driving the hand to its start (upstream's
+  // initial_qpos: Fetch's robot base slides and object); each joint's qpos values in order.
+  Qpos initial_qpos;
 };
 
 // One episode's sampled configuration (upstream ranges). The meaning of `object` and `extra` is
@@ -82,6 +88,10 @@ class Task {
   virtual double dense_reward(const Scene& scene, const Configuration& config) const {
     return success(scene, config) ? 1.0 : 0.0;
   }
+
+  // Puts the scene in a state that shows the goal reached (Fetch: the object at the goal) for a
+  // goal image where the expert does not get there; false where the task has none.
+  virtual bool pose_goal(Scene& /*scene*/, const Configuration& /*config*/) const { return false; }
 
   // Scripted expert: a function of the current state (the phase is read off the state, so it
   // recovers from disturbances and needs no memory).

@@ -3,7 +3,7 @@ target_link_libraries(env_tests PRIVATE lagea_env GTest::gtest_main)
 lagea_gtests(env_tests)
 target_link_libraries(env_tests PRIVATE gif)
 target_compile_definitions(env_tests PRIVATE
-  LAGEA_DEFAULT_UPSTREAM_ASSETS="${CMAKE_SOURCE_DIR}/../shared/assets/metaworld_v2")
+  LAGEA_DEFAULT_UPSTREAM_ASSETS="${CMAKE_SOURCE_DIR}/../shared/assets")
 # A throwaway task family registered at run time, in its own binary (registration is
 # process-wide): its scenes live in scenes/ here.
 add_executable(family_tests family_test.cc slider_family.cc)

@@ -21,18 +21,22 @@ class EnvTest : public ::testing::TestWithParam<std::string> {
   }
 };
 
+// The goal fills the observation's last three slots in every family.
+size_t goal_slot(const Environment& env) { return env.obs_dim() - 3; }
+
 std::vector<float> random_action(Rng& rng) {
   return {static_cast<float>(rng.uniform(-1, 1)), static_cast<float>(rng.uniform(-1, 1)),
           static_cast<float>(rng.uniform(-1, 1)), static_cast<float>(rng.uniform(-1, 1))};
 }
 
-// Observations of `steps` random-action steps after reset(seed), and the final corner2 frame.
+// Observations of `steps` random-action steps after reset(seed), and the final frame from the
+// family's default camera.
 std::pair<std::vector<std::vector<float>>, render::Image> run(Environment& env, uint64_t seed,
                                                               int steps) {
   Rng actions(99);
   std::vector<std::vector<float>> obs{env.reset(seed).obs};
   for (int t = 0; t < steps; ++t) obs.push_back(env.step(random_action(actions)).obs);
-  return {obs, env.render("corner2", 48, 48)};
+  return {obs, env.render("", 48, 48)};
 }
 
 TEST_P(EnvTest, SameSeedGivesIdenticalEpisodeAndFrames) {
@@ -60,9 +64,10 @@ TEST_P(EnvTest, RandomVariantResamplesAndShowsGoal) {
   const auto c1 = env.configuration();
   const Step second = env.reset();
   EXPECT_FALSE(env.configuration() == c1);
-  for (int i = 0; i < 3; ++i) {
-    EXPECT_FLOAT_EQ(second.obs[36 + i], static_cast<float>(env.configuration().goal[i]));
-    EXPECT_FLOAT_EQ(first.obs[36 + i], static_cast<float>(c1.goal[i]));
+  for (size_t i = 0; i < 3; ++i) {
+    const size_t slot = goal_slot(env) + i;
+    EXPECT_FLOAT_EQ(second.obs[slot], static_cast<float>(env.configuration().goal[i]));
+    EXPECT_FLOAT_EQ(first.obs[slot], static_cast<float>(c1.goal[i]));
   }
 }
 
@@ -73,14 +78,15 @@ TEST_P(EnvTest, FixedVariantKeepsConfigurationAndHidesGoal) {
   for (uint64_t seed : {0u, 5u, 17u}) {
     const Step s = env.reset(seed);
     EXPECT_TRUE(env.configuration() == c);
-    for (int i = 36; i < 39; ++i) EXPECT_EQ(s.obs[i], 0.0f);
+    for (size_t i = goal_slot(env); i < s.obs.size(); ++i) EXPECT_EQ(s.obs[i], 0.0f);
     EXPECT_NE(s.info.goal, (std::array<double, 3>{0, 0, 0}));  // the goal exists, just hidden
   }
   // The run seed decides the configuration: a different run, a different one.
   Environment other(config("fixed", 4));
   other.reset();
   EXPECT_FALSE(other.configuration() == c);
-  // The suffixed name selects the variant whatever --variant says.
+  // The suffixed name selects the variant whatever --variant says (Meta-World's naming).
+  if (env.family().name != "metaworld") return;
   Environment named({.task = GetParam() + "-goal-hidden", .variant = "random", .seed = 3});
   named.reset();
   EXPECT_FALSE(named.goal_observable());
@@ -89,6 +95,7 @@ TEST_P(EnvTest, FixedVariantKeepsConfigurationAndHidesGoal) {
 
 TEST_P(EnvTest, ObservationLayout) {
   Environment env(config("random"));
+  if (env.family().name != "metaworld") GTEST_SKIP() << "Meta-World's layout (Fetch: FetchObs)";
   Step s = env.reset(2);
   ASSERT_EQ(s.obs.size(), 39u);
   for (int i = 0; i < 18; ++i) EXPECT_EQ(s.obs[18 + i], s.obs[i]) << "slot " << i;
@@ -113,6 +120,29 @@ TEST_P(EnvTest, ObservationLayout) {
     EXPECT_EQ(qnorm, 0.0);
   } else {
     EXPECT_NEAR(qnorm, 1.0, 1e-4);
+  }
+}
+
+// Fetch: upstream's `observation` then `desired_goal` (tasks/fetch/robot.cc lists the slots).
+TEST(FetchObs, SlotsMatchThePrivilegedState) {
+  for (const char* name : {"FetchReach-v4", "FetchPush-v4"}) {
+    Environment env({.task = name, .variant = "random", .seed = 1});
+    const bool reach = std::string(name) == "FetchReach-v4";
+    Step s = env.reset(1);
+    ASSERT_EQ(s.obs.size(), reach ? 13u : 28u) << name;
+    for (int t = 0; t < 3; ++t) s = env.step(std::vector<float>{0.5f, -0.3f, 0.2f, 0});
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_FLOAT_EQ(s.obs[i], static_cast<float>(s.info.tcp[i])) << name;
+      EXPECT_FLOAT_EQ(s.obs[s.obs.size() - 3 + i], static_cast<float>(s.info.goal[i])) << name;
+      if (reach) continue;
+      EXPECT_FLOAT_EQ(s.obs[3 + i], static_cast<float>(s.info.object[i]));
+      EXPECT_NEAR(s.obs[6 + i], s.info.object[i] - s.info.tcp[i], 1e-6);
+    }
+    // blocked fingers stay closed; the grip moved, so its velocity slot is not zero
+    const size_t fingers = reach ? 3 : 9, grip_velocity = reach ? 5 : 20;
+    EXPECT_EQ(s.obs[fingers], 0.0f);
+    EXPECT_EQ(s.obs[fingers + 1], 0.0f);
+    EXPECT_GT(std::abs(s.obs[grip_velocity]), 1e-3f) << name;
   }
 }
 
@@ -187,28 +217,46 @@ TEST_P(EnvTest, DenseRewardIsBoundedAndOneAtSuccess) {
   EXPECT_TRUE(succeeded);
 }
 
-// Upstream scenes: ../shared/assets/metaworld_v2 beside the checkout, or LAGEA_METAWORLD_ASSETS.
-std::string upstream_assets() {
-  const char* dir = std::getenv("LAGEA_METAWORLD_ASSETS");
-  return dir ? dir : LAGEA_DEFAULT_UPSTREAM_ASSETS;
+// Upstream scenes: ../shared/assets/{metaworld_v2,fetch} beside the checkout, or
+// LAGEA_UPSTREAM_ASSETS naming the folder that holds them.
+std::string upstream_assets(const tasks::Family& family) {
+  const char* dir = std::getenv("LAGEA_UPSTREAM_ASSETS");
+  const char* sub = family.name == "metaworld" ? "metaworld_v2" : family.name.c_str();
+  return (std::filesystem::path(dir ? dir : LAGEA_DEFAULT_UPSTREAM_ASSETS) / sub).string();
 }
 
 TEST(EnvUpstream, LoadsAndStepsEveryTask) {
-  const std::string dir = upstream_assets();
-  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no upstream assets at " << dir;
   for (const auto& name : tasks::task_names()) {
+    const std::string dir = upstream_assets(*tasks::resolve_task_name(name).family);
+    if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no upstream assets at " << dir;
     Environment env({.task = name, .assets = dir});
     Step s = env.reset(0);
-    for (int i = 0; i < 3; ++i) EXPECT_NEAR(s.info.hand[i], env.task().hand_init_pos[i], 0.02);
-    s = env.step(std::vector<float>{0, 0, 0, 0});
-    EXPECT_FALSE(s.info.success) << name;
+    if (env.family().name == "metaworld") {
+      for (int i = 0; i < 3; ++i) EXPECT_NEAR(s.info.hand[i], env.task().hand_init_pos[i], 0.02);
+    }
+    s = env.step(std::vector<float>(env.action_dim(), 0.0f));
+    EXPECT_FALSE(s.diverged) << name;
+    // Meta-World never starts solved; a Fetch goal may be drawn within 5 cm of the start
+    if (env.family().name == "metaworld") EXPECT_FALSE(s.info.success) << name;
+  }
+}
+
+// Fetch's start, upstream's initial_gripper_xpos, is the same on our scenes and upstream's.
+TEST(EnvUpstream, FetchStartsWhereUpstreamDoes) {
+  for (const auto& name : tasks::family("fetch").task_names()) {
+    const std::string dir = upstream_assets(tasks::family("fetch"));
+    if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no upstream assets at " << dir;
+    Environment ours({.task = name}), upstream({.task = name, .assets = dir});
+    const Step a = ours.reset(0), b = upstream.reset(0);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(a.info.tcp[i], b.info.tcp[i], 0.005) << name;
   }
 }
 
 TEST(EnvUpstream, ExpertSucceedsOnEveryTask) {
-  const std::string dir = upstream_assets();
-  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no upstream assets at " << dir;
   for (const auto& name : tasks::task_names()) {
+    if (name == "FetchSlide-v4") continue;  // its expert succeeds on about a third (docs/tasks.md)
+    const std::string dir = upstream_assets(*tasks::resolve_task_name(name).family);
+    if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no upstream assets at " << dir;
     Environment env({.task = name, .assets = dir});
     env.reset(3);
     Step s;

@@ -12,6 +12,8 @@ namespace {
 class ExpertTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ExpertTest, SucceedsAtTheFinalStep) {
+  // Slide's expert strikes the puck and succeeds on about a third (docs/tasks.md): its own test.
+  if (GetParam() == "FetchSlide-v4") GTEST_SKIP() << "see ExpertSlide.SucceedsOnSomeSeeds";
   Environment env({.task = GetParam(), .variant = "random"});
   const auto summary = rollout(env, {.policy = "expert", .episodes = 3, .seed = 100});
   for (size_t i = 0; i < summary.episodes.size(); ++i) {
@@ -23,19 +25,36 @@ TEST_P(ExpertTest, RandomPolicyRarelySucceeds) {
   Environment env({.task = GetParam(), .variant = "random"});
   const auto summary = rollout(env, {.policy = "random", .episodes = 2, .seed = 100});
   // Random flailing sometimes ends near reach's goal or bumps the drawer shut (5 % and ~33 % over
-  // 100 episodes, docs/tasks.md), as upstream; every other task stays unsolved.
-  const bool easy = GetParam() == "reach-v2" || GetParam() == "drawer-close-v2";
+  // 100 episodes, docs/tasks.md), as upstream; Fetch draws some goals within reach of the start
+  // (docs/tasks.md); every other task stays unsolved.
+  const bool easy = GetParam() == "reach-v2" || GetParam() == "drawer-close-v2" ||
+                    GetParam() == "FetchReach-v4" || GetParam() == "FetchPush-v4";
   EXPECT_LE(summary.final_rate(), easy ? 0.5 : 0.0);
 }
 
 TEST_P(ExpertTest, GoalImageIsTheFirstSuccessFrame) {
   const EnvConfig config{.task = GetParam(), .variant = "fixed", .seed = 4};
-  const auto goal = goal_image(config, "corner2", 32, 32);
+  const std::string camera = tasks::resolve_task_name(GetParam()).family->default_camera;
+  const auto goal = goal_image(config, camera, 32, 32);
   Environment env(config);
   env.reset(4);
+  if (goal.step == 0) {  // posed: the expert never succeeds on this seed, the object is put there
+    for (int t = 1; t <= env.horizon(); ++t)
+      EXPECT_FALSE(env.step(env.expert_action()).info.success);
+    env.reset(4);
+    ASSERT_TRUE(env.pose_goal());
+    EXPECT_EQ(env.render(camera, 32, 32).rgb, goal.image.rgb);
+    return;
+  }
   for (int t = 1; t < goal.step; ++t) EXPECT_FALSE(env.step(env.expert_action()).info.success);
   EXPECT_TRUE(env.step(env.expert_action()).info.success);
-  EXPECT_EQ(env.render("corner2", 32, 32).rgb, goal.image.rgb);
+  EXPECT_EQ(env.render(camera, 32, 32).rgb, goal.image.rgb);
+}
+
+TEST(ExpertSlide, SucceedsOnSomeSeeds) {
+  Environment env({.task = "FetchSlide-v4", .variant = "random"});
+  const auto summary = rollout(env, {.policy = "expert", .episodes = 10, .seed = 1000});
+  EXPECT_GE(summary.final_rate(), 0.2);  // 4 of 10 when measured; random: 0 of 20
 }
 
 INSTANTIATE_TEST_SUITE_P(AllTasks, ExpertTest, ::testing::ValuesIn(tasks::task_names()),

@@ -22,10 +22,11 @@ class FamilyTest : public ::testing::Test {
 
 TEST_F(FamilyTest, RegisteredBesideTheBuiltInFamilies) {
   const auto all = tasks::families();
-  ASSERT_EQ(all.size(), 2u);
+  ASSERT_EQ(all.size(), 3u);
   EXPECT_EQ(all[0]->name, "metaworld");
-  EXPECT_EQ(all[1], &tasks::family("slider"));
-  EXPECT_EQ(tasks::resolve_task_name("slider-reach").family, all[1]);
+  EXPECT_EQ(all[1]->name, "fetch");
+  EXPECT_EQ(all[2], &tasks::family("slider"));
+  EXPECT_EQ(tasks::resolve_task_name("slider-reach").family, all[2]);
   EXPECT_EQ(tasks::resolve_task_name("reach").family, all[0]);
   try {
     tasks::make_task("slider-reach-v2");
@@ -42,7 +43,7 @@ TEST_F(FamilyTest, RegisteredBesideTheBuiltInFamilies) {
   EXPECT_THROW(tasks::register_family(again), Error);
   again.default_camera = "corner2";
   EXPECT_THROW(tasks::register_family(again), Error);  // not one of its cameras
-  EXPECT_EQ(tasks::families().size(), 2u);
+  EXPECT_EQ(tasks::families().size(), 3u);
 }
 
 TEST_F(FamilyTest, EnvironmentTakesTheFamilysSpec) {

@@ -590,6 +590,33 @@ std::vector<std::string> shaping_methods() {
 INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod, ::testing::ValuesIn(shaping_methods()),
                          method_test_name);
 
+// Every method trains on Fetch (50-step episodes, random goals): method i on Fetch task i mod 4,
+// so the seven methods cover the four tasks; 12 episodes after a 100-step warm-up.
+TEST(EveryMethodOnFetch, TrainsWithFiniteLossesAndFetchsSuccessTest) {
+  const auto fetch = tasks::family("fetch").task_names();
+  const auto methods = shaping::method_names();
+  for (size_t i = 0; i < methods.size(); ++i) {
+    const std::string& task = fetch[i % fetch.size()];
+    SCOPED_TRACE(methods[i] + " on " + task);
+    LoopRun run = run_loop({methods[i] + "_" + std::to_string(i),
+                            methods[i],
+                            {"env.task=" + task, "env.variant=random", "train.warmup=100",
+                             "eval.every=300", "eval.episodes_random=2"}},
+                           600);
+    EXPECT_EQ(run.result.steps, 600);
+    const auto critic = run.column("critic_loss");
+    ASSERT_EQ(critic.size(), 12u);
+    // the first two episodes are the warm-up (no updates, no loss yet)
+    for (size_t e = 2; e < critic.size(); ++e) EXPECT_TRUE(std::isfinite(critic[e])) << e;
+    const CsvTable eval = read_csv(RunDir{run.result.run_dir}.eval());
+    ASSERT_EQ(eval.rows.size(), 2u);
+    for (const auto& row : eval.rows) {
+      const double success = row[eval.column("success")];
+      EXPECT_TRUE(success == 0.0 || success == 0.5 || success == 1.0);  // of 2 episodes
+    }
+  }
+}
+
 TEST(Ablations, FixedRhoHoldsRhoAtItsValue) {
   LoopRun run = run_loop({"fixed_rho", "lagea", {"shaping.rho.adaptive=false"}}, 2 * kHorizon);
   expect_finite_training(run);

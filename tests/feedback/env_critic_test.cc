@@ -1,5 +1,5 @@
-// The built-in critic on real episodes of our Meta-World tasks driven by the scripted experts,
-// unchanged or with one deliberate fault whose diagnosis is known.
+// The built-in critic on real episodes of our Meta-World and Fetch tasks driven by the scripted
+// experts, unchanged or with one deliberate fault whose diagnosis is known.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -89,6 +89,45 @@ TEST(CriticOnExperts, ReachSteeringBesideTheGoalIsDrift) {
   Reflection out = critic(r);
   EXPECT_EQ(out.primary_error.code, codes::kDriftFromGoal) << out.primary_error.explanation;
   EXPECT_EQ(out.key_frame_indices.back(), r.length() - 1);
+}
+
+// Fetch: PickAndPlace with the fingers held open (+1 opens on Fetch) never grasps.
+TEST(CriticOnExperts, FetchPickAndPlaceWithOpenFingersIsAFailedGrasp) {
+  EpisodeRecord r = run("FetchPickAndPlace-v4", [](env::Environment& e, const env::StepInfo&) {
+    auto a = e.expert_action();
+    a[3] = 1;
+    return a;
+  });
+  ASSERT_FALSE(r.success);
+  EXPECT_EQ(critic(r).primary_error.code, codes::kFailedGrasp);
+}
+
+// Fetch: Slide's expert with its push at full speed drives the puck past the goal on some seeds;
+// the first such episode of seeds 1-20 is drift from the goal.
+TEST(CriticOnExperts, FetchSlideStruckPastTheGoalIsDrift) {
+  const Policy strike = [](env::Environment& e, const env::StepInfo& info) {
+    auto a = e.expert_action();
+    const bool pushing =
+        info.tcp[2] < info.object[2] + 0.02 &&
+        std::hypot(info.tcp[0] - info.object[0], info.tcp[1] - info.object[1]) < 0.06;
+    const double n = std::hypot(a[0], a[1]);
+    if (pushing && n > 1e-3) {
+      for (int i = 0; i < 2; ++i) a[i] = static_cast<float>(a[i] / n);
+    }
+    return a;
+  };
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    EpisodeRecord r = run("FetchSlide-v4", strike, seed);
+    const auto &first = r.steps.front(), &last = r.steps.back();
+    const double travelled =
+        std::hypot(last.object[0] - first.object[0], last.object[1] - first.object[1]);
+    const double to_goal =
+        std::hypot(last.goal[0] - first.object[0], last.goal[1] - first.object[1]);
+    if (r.success || travelled < to_goal + 0.05) continue;  // not past the goal
+    EXPECT_EQ(critic(r).primary_error.code, codes::kDriftFromGoal) << "seed " << seed;
+    return;
+  }
+  FAIL() << "no seed of 1-20 struck the puck past the goal";
 }
 
 TEST(CriticOnExperts, ExpertReachIsASuccess) {

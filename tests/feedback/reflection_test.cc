@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "feedback/prompt_text.h"
 #include "feedback/taxonomy.h"
 
 namespace lagea::feedback {
@@ -204,6 +205,33 @@ TEST(Taxonomy, HasThePaperCodes) {
   }
   EXPECT_TRUE(find_code("good_grasp")->success);
   EXPECT_EQ(find_code("bogus"), nullptr);
+}
+
+}  // namespace
+}  // namespace lagea::feedback
+
+namespace lagea::feedback {
+namespace {
+
+// The prompt's few-shot examples are replies the validator accepts for their own episodes.
+TEST(Reflection, FewShotExamplesAreValidReplies) {
+  const struct {
+    const char* text;
+    const char* task;
+    const char* outcome;
+    int length;
+  } examples[] = {{prompt_text::kFewShotFailure, "door-open-v2", "failure", 500},
+                  {prompt_text::kFewShotSuccess, "button-press-topdown-v2", "success", 500},
+                  {prompt_text::kFewShotFailureFetch, "FetchSlide-v4", "failure", 50},
+                  {prompt_text::kFewShotSuccessFetch, "FetchPickAndPlace-v4", "success", 50}};
+  for (const auto& e : examples) {
+    SchemaLimits l;
+    l.task = e.task;
+    l.observed_outcome = e.outcome;
+    l.episode_length = e.length;
+    const auto parsed = parse_reflection(e.text, l);
+    EXPECT_TRUE(parsed.reflection.has_value()) << e.task << ": " << parsed.violations.size();
+  }
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-// The registry: Meta-World is the built-in family, every task is reachable under all accepted
-// spellings; unknown names and incomplete families are clear errors.
+// The registry: Meta-World and Fetch are the built-in families, every task is reachable under all
+// accepted spellings; unknown names and incomplete families are clear errors.
 #include "tasks/registry.h"
 
 #include <gtest/gtest.h>
@@ -13,13 +13,14 @@ TEST(Registry, NamesAreUniqueAndUpstreamSpelled) {
   const auto names = task_names();
   ASSERT_FALSE(names.empty());
   for (size_t i = 0; i < names.size(); ++i) {
-    EXPECT_TRUE(names[i].ends_with("-v2")) << names[i];
+    const bool fetch = names[i].starts_with("Fetch");
+    EXPECT_TRUE(names[i].ends_with(fetch ? "-v4" : "-v2")) << names[i];
     for (size_t j = 0; j < i; ++j) EXPECT_NE(names[i], names[j]);
   }
 }
 
 TEST(Registry, ResolvesEverySpelling) {
-  for (const auto& name : task_names()) {
+  for (const auto& name : family("metaworld").task_names()) {
     const std::string base = name.substr(0, name.size() - 3);
     EXPECT_EQ(resolve_task_name(base).task, name);
     EXPECT_EQ(resolve_task_name(base).variant, "");
@@ -28,6 +29,17 @@ TEST(Registry, ResolvesEverySpelling) {
     EXPECT_EQ(resolve_task_name(name + "-goal-observable").variant, "random");
     EXPECT_EQ(make_task(name + "-goal-hidden")->info().name, name);
   }
+}
+
+TEST(Registry, ResolvesFetchSpellings) {
+  for (const char* spelling : {"FetchPickAndPlace-v4", "FetchPickAndPlace", "fetch-pick-and-place",
+                               "fetch_pick_and_place", "fetch-pick-place"}) {
+    EXPECT_EQ(resolve_task_name(spelling).task, "FetchPickAndPlace-v4") << spelling;
+  }
+  EXPECT_EQ(resolve_task_name("fetch-slide").family, &family("fetch"));
+  EXPECT_EQ(resolve_task_name("FetchReach-v4").variant, "");
+  EXPECT_THROW(resolve_task_name("FetchReach-v1"), Error);  // upstream's older releases
+  EXPECT_THROW(resolve_task_name("fetch"), Error);
 }
 
 TEST(Registry, UnknownNameListsKnownTasks) {
@@ -55,9 +67,9 @@ TEST(Registry, InfoIsComplete) {
   }
 }
 
-TEST(Registry, MetaWorldIsTheBuiltInFamily) {
+TEST(Registry, MetaWorldAndFetchAreTheBuiltInFamilies) {
   const auto all = families();
-  ASSERT_EQ(all.size(), 1u);
+  ASSERT_EQ(all.size(), 2u);
   const Family& mw = *all[0];
   EXPECT_EQ(&family("metaworld"), &mw);
   EXPECT_EQ(mw.obs_dim, 39);
@@ -68,13 +80,22 @@ TEST(Registry, MetaWorldIsTheBuiltInFamily) {
   EXPECT_EQ(mw.cameras.size(), 6u);
   EXPECT_EQ(mw.dense_reward_scale, 10.0);
   EXPECT_EQ(mw.upstream_dir, "sawyer_xyz");
-  EXPECT_EQ(mw.task_names(), task_names());
   EXPECT_EQ(resolve_task_name("reach").family, &mw);
+  const Family& fetch = *all[1];
+  EXPECT_EQ(&family("fetch"), &fetch);
+  EXPECT_EQ(fetch.obs_dim, 28);  // observation 25 + desired goal 3
+  EXPECT_EQ(obs_dim(fetch, make_task("fetch-reach")->info()), 13);  // 10 + 3
+  EXPECT_EQ(fetch.horizon, 50);
+  EXPECT_EQ(fetch.substeps, 20);
+  EXPECT_NE(fetch.view(fetch.default_camera), nullptr);
+  auto names = mw.task_names();
+  for (const auto& n : fetch.task_names()) names.push_back(n);
+  EXPECT_EQ(names, task_names());
   try {
-    family("fetch");
+    family("robosuite");
     FAIL() << "expected lagea::Error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("metaworld"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("metaworld, fetch"), std::string::npos) << e.what();
   }
 }
 
@@ -83,6 +104,9 @@ TEST(Registry, TraitsSayWhatTheGoalIsFor) {
   EXPECT_FALSE(make_task("reach")->info().needs_grasp);
   EXPECT_TRUE(make_task("pick-place")->info().needs_grasp);
   EXPECT_FALSE(make_task("door-open")->info().needs_grasp);
+  EXPECT_TRUE(make_task("fetch-reach")->info().goal_is_for_hand);
+  EXPECT_FALSE(make_task("fetch-push")->info().needs_grasp);  // its fingers are blocked
+  EXPECT_TRUE(make_task("fetch-pick-and-place")->info().needs_grasp);
 }
 
 TEST(Registry, IncompleteFamiliesAreRefused) {
@@ -91,7 +115,7 @@ TEST(Registry, IncompleteFamiliesAreRefused) {
   EXPECT_THROW(register_family(copy), Error);  // the name is taken
   copy.name = "metaworld2";
   EXPECT_THROW(register_family(copy), Error);  // its tasks say they are Meta-World's
-  EXPECT_EQ(families().size(), 1u);
+  EXPECT_EQ(families().size(), 2u);
 }
 
 }  // namespace

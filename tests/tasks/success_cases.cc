@@ -39,6 +39,21 @@ void swing_door(Scene& scene, const Configuration& config, double d) {
   }
 }
 
+// Fetch: moves the whole robot on its base slides so that the grip is at `target`.
+void put_grip(Scene& scene, const Vec3& target) {
+  scene.physics->forward();
+  const Vec3 delta = mw::sub(target, scene.embodiment->tcp(*scene.physics));
+  const char* slides[] = {"robot0:slide0", "robot0:slide1", "robot0:slide2"};
+  for (int i = 0; i < 3; ++i) {
+    scene.physics->joint_qpos(scene.physics->joint_id(slides[i])) += delta[i];
+  }
+}
+
+// Fetch: the object at the goal, displaced along x by `d` (success below 0.05).
+void put_object(Scene& scene, const Configuration& config, double d) {
+  set_qpos(scene, "object0:joint", {config.goal[0] + d, config.goal[1], config.goal[2]});
+}
+
 }  // namespace
 
 const std::vector<SuccessCase>& success_cases() {
@@ -79,6 +94,16 @@ const std::vector<SuccessCase>& success_cases() {
        [](Scene& s, const Configuration&, bool ok) {
          set_qpos(s, "window_slide", {ok ? 0.03 : 0.05});
        }},
+      {"FetchReach-v4",  // |grip - goal| < 0.05
+       [](Scene& s, const Configuration& c, bool ok) {
+         put_grip(s, mw::add(c.goal, {0, 0, ok ? 0.04 : 0.06}));
+       }},
+      {"FetchPush-v4",
+       [](Scene& s, const Configuration& c, bool ok) { put_object(s, c, ok ? 0.04 : 0.06); }},
+      {"FetchSlide-v4",
+       [](Scene& s, const Configuration& c, bool ok) { put_object(s, c, ok ? 0.04 : 0.06); }},
+      {"FetchPickAndPlace-v4",
+       [](Scene& s, const Configuration& c, bool ok) { put_object(s, c, ok ? 0.04 : 0.06); }},
   };
   return cases;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "tasks/scene_math.h"
 
 namespace lagea::tasks::mw {
 namespace {
@@ -32,13 +33,7 @@ Gripper::Gripper(const sim::Physics& physics)
       left_pad_(physics.body_id("leftpad")),
       right_act_(finger_actuator(physics, "r_close")),
       left_act_(finger_actuator(physics, "l_close")) {
-  const mjModel* m = physics.model();
-  const int mocap_body = physics.body_id("mocap");
-  for (int e = 0; e < m->neq && weld_ < 0; ++e) {
-    const bool links = (m->eq_obj1id[e] == mocap_body && m->eq_obj2id[e] == hand_) ||
-                       (m->eq_obj1id[e] == hand_ && m->eq_obj2id[e] == mocap_body);
-    if (m->eq_type[e] == mjEQ_WELD && links) weld_ = e;
-  }
+  weld_ = find_weld(physics, physics.body_id("mocap"), hand_);
   if (weld_ < 0) fail("the scene has no weld between bodies 'mocap' and 'hand'");
   // Meta-World v2 scenes name the finger bodies rightclaw/leftclaw; older ones only have sites.
   finger_is_site_ = !physics.has(mjOBJ_BODY, "rightclaw");
@@ -63,19 +58,8 @@ double Gripper::opening(const sim::Physics& physics) const {
   return std::clamp(distance(r, l) / 0.1, 0.0, 1.0);
 }
 
-bool Gripper::touches(const sim::Physics& physics, int pad, int body) const {
-  const mjModel* m = physics.model();
-  const mjData* d = physics.data();
-  for (int c = 0; c < d->ncon; ++c) {
-    const int b1 = m->geom_bodyid[d->contact[c].geom1];
-    const int b2 = m->geom_bodyid[d->contact[c].geom2];
-    if ((b1 == pad && b2 == body) || (b1 == body && b2 == pad)) return true;
-  }
-  return false;
-}
-
 bool Gripper::grasps(const sim::Physics& physics, int body) const {
-  return body >= 0 && touches(physics, right_pad_, body) && touches(physics, left_pad_, body);
+  return body >= 0 && touching(physics, right_pad_, body) && touching(physics, left_pad_, body);
 }
 
 }  // namespace lagea::tasks::mw

@@ -29,8 +29,6 @@ class Gripper {
   int left_actuator() const { return left_act_; }
 
  private:
-  bool touches(const sim::Physics& physics, int pad, int body) const;
-
   int hand_, mocap_, weld_;
   int right_pad_, left_pad_;
   int right_finger_, left_finger_;  // bodies (claws) or sites (older scenes), see finger_is_site_

@@ -18,17 +18,10 @@ constexpr double kMocapQuat[4] = {kHalfSqrt2, 0, kHalfSqrt2, 0};
 constexpr int kFrame = 18;
 constexpr int kGoal = 36;
 
-// On MuJoCo 2.2.2 the weld's relative pose defaults to the scene's initial offset between hand
-// and mocap; Meta-World wants the hand exactly at the mocap (identity relative pose).
-void fix_weld(mjModel* model, int weld) {
-  static constexpr double kIdentity[mjNEQDATA] = {0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 1};
-  std::copy(std::begin(kIdentity), std::end(kIdentity), model->eq_data + mjNEQDATA * weld);
-}
-
 }  // namespace
 
 Sawyer::Sawyer(const sim::Physics& physics, mjModel* model) : gripper_(physics) {
-  fix_weld(model, gripper_.weld());
+  make_weld_exact(model, gripper_.weld());
 }
 
 void Sawyer::hold_orientation(sim::Physics& physics) const {

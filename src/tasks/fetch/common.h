@@ -1,0 +1,19 @@
+// What the Fetch task files share: the family name, the success threshold, the action scale and
+// the proportional moves the experts are made of.
+#pragma once
+
+#include "tasks/scene_math.h"
+
+namespace lagea::tasks::fetch {
+
+inline constexpr const char* kFamily = "fetch";
+// Upstream: success when the achieved goal is closer than this to the desired one (all four).
+inline constexpr double kSuccessDistance = 0.05;
+// Upstream: an action unit moves the mocap this far per env step.
+inline constexpr double kActionScale = 0.05;
+
+// The action that moves point `from` toward `to`: a fraction `gain` of the gap per step, each
+// axis clipped to [-1, 1], and the finger command (+1 opens; ignored where fingers are blocked).
+Action move(const Vec3& from, const Vec3& to, float fingers, double gain = 0.6);
+
+}  // namespace lagea::tasks::fetch
