@@ -22,7 +22,7 @@ Command tasks_command() {
                                            info.instruction);
                   list.push_back({{"name", info.name},
                                   {"family", family->name},
-                                  {"obs_dim", family->obs_dim},
+                                  {"obs_dim", tasks::obs_dim(*family, info)},
                                   {"obs_layout", family->obs_layout},
                                   {"action_dim", family->action_dim},
                                   {"action_meaning", family->action_meaning},

@@ -13,6 +13,11 @@ add_test(NAME cli.JsonFailureIsAnOkFalseObject
          COMMAND sh -c "$<TARGET_FILE:lagea> reflect --task rech --json >\"$0\" 2>/dev/null; rc=$?; cat \"$0\"; test $rc -eq 2 && python3 -c 'import json,sys; j=json.loads(open(sys.argv[1]).read().splitlines()[-1]); assert j[\"ok\"] is False and \"rech\" in j[\"error\"], j' \"$0\""
          ${CMAKE_CURRENT_BINARY_DIR}/json_failure.txt)
 
+# Fetch through the CLI: listing, expert rollouts, a goal-image sheet, a short lagea training.
+add_test(NAME cli.FetchTasksRunThroughEveryCommand
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/fetch_cli_test.sh $<TARGET_FILE:lagea>
+                 ${CMAKE_BINARY_DIR}/test-tmp/fetch_cli_test)
+
 # A mistyped subcommand is one line, exit 2, with the nearest name (not CLI11's exit code 109).
 add_test(NAME cli.MistypedSubcommandSuggestsTheNearest
          COMMAND sh -c "$<TARGET_FILE:lagea> trian 2>\"$0\"; rc=$?; cat \"$0\"; test $rc -eq 2 && test $(wc -l < \"$0\") -eq 1 && grep -q \"did you mean 'train'\" \"$0\""

@@ -65,9 +65,15 @@ Family fetch_family() {
                   "external_camera_0"},
       // front: the table from the far side, close enough that the 5 cm block spans several
       // pixels at 84 px; overview: Gymnasium's own render view (distance 2.5, azimuth 132).
-      .views = {{.name = "front", .lookat = {1.35, 0.75, 0.42}, .distance = 1.0, .azimuth = 180,
+      .views = {{.name = "front",
+                 .lookat = {1.35, 0.75, 0.42},
+                 .distance = 1.0,
+                 .azimuth = 180,
                  .elevation = -50},
-                {.name = "overview", .lookat = {1.3, 0.75, 0.55}, .distance = 2.5, .azimuth = 132,
+                {.name = "overview",
+                 .lookat = {1.3, 0.75, 0.55},
+                 .distance = 2.5,
+                 .azimuth = 132,
                  .elevation = -14}},
       .dense_reward_scale = 1.0,  // sparse rewards are -1/0 per step; a dense step stays in 0..1
       .upstream_dir = "fetch",

@@ -13,15 +13,18 @@ constexpr double kMaxLift = 0.45;         // upstream: goals in the air rise up 
 void set_site_world_position(Scene& scene, int site, const Vec3& world) {
   const double* now = scene.physics->data()->site_xpos + 3 * site;
   const double* local = scene.model->site_pos + 3 * site;
-  set_site_position(scene, site, {world[0] - (now[0] - local[0]), world[1] - (now[1] - local[1]),
-                                  world[2] - (now[2] - local[2])});
+  set_site_position(scene, site,
+                    {world[0] - (now[0] - local[0]), world[1] - (now[1] - local[1]),
+                     world[2] - (now[2] - local[2])});
 }
 
 }  // namespace
 
 TaskInfo::Qpos initial_qpos(double base_x, std::optional<Vec3> object) {
-  TaskInfo::Qpos q = {{"robot0:slide0", {base_x}}, {"robot0:slide1", {0.48}}, {"robot0:slide2", {0.0}}};
-  if (object) q.push_back({"object0:joint", {(*object)[0], (*object)[1], (*object)[2], 1, 0, 0, 0}});
+  TaskInfo::Qpos q = {
+      {"robot0:slide0", {base_x}}, {"robot0:slide1", {0.48}}, {"robot0:slide2", {0.0}}};
+  if (object)
+    q.push_back({"object0:joint", {(*object)[0], (*object)[1], (*object)[2], 1, 0, 0, 0}});
   return q;
 }
 
@@ -44,7 +47,8 @@ Action push_expert(const Scene& scene, const Configuration& config, const Vec3& 
   if (low && along < -0.015 && lateral < 0.025) {  // in place: push along the line at `speed`
     Action a = move(grip, {object[0] - kContact * dir[0], object[1] - kContact * dir[1], z}, -1.0f);
     const double push = std::min(speed(remaining), remaining) / kActionScale;
-    for (int i = 0; i < 2; ++i) a[i] = static_cast<float>(std::clamp(a[i] + push * dir[i], -1.0, 1.0));
+    for (int i = 0; i < 2; ++i)
+      a[i] = static_cast<float>(std::clamp(a[i] + push * dir[i], -1.0, 1.0));
     return a;
   }
   const Vec3 behind = {object[0] - kApproach * dir[0], object[1] - kApproach * dir[1], z};

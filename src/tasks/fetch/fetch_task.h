@@ -14,9 +14,9 @@
 namespace lagea::tasks::fetch {
 
 struct Sampling {
-  double object_range = 0;  // object xy offset uniform in +-range, at least 0.1 from the gripper
-  double target_range = 0;  // goal offset uniform in +-range per axis
-  Vec3 target_offset{};     // added to the goal offset
+  double object_range = 0;     // object xy offset uniform in +-range, at least 0.1 from the gripper
+  double target_range = 0;     // goal offset uniform in +-range per axis
+  Vec3 target_offset{};        // added to the goal offset
   bool target_in_air = false;  // object tasks: half of the goals lifted by U(0, 0.45)
 };
 

@@ -26,7 +26,8 @@ constexpr double kFingerRange = 0.05;  // each finger slides 0..5 cm
 
 int weld_to_mocap(const sim::Physics& physics, int gripper) {
   const int weld = find_weld(physics, physics.body_id("robot0:mocap"), gripper);
-  if (weld < 0) fail("the scene has no weld between bodies 'robot0:mocap' and 'robot0:gripper_link'");
+  if (weld < 0)
+    fail("the scene has no weld between bodies 'robot0:mocap' and 'robot0:gripper_link'");
   return weld;
 }
 
@@ -112,9 +113,13 @@ void Robot::reset(sim::Physics& physics, const TaskInfo& task, int substeps) {
   if (!start_) {
     set_up(physics, task, substeps);
     if (physics.diverged()) return;
-    start_ = Start{copied(d->qpos, m->nq), copied(d->qvel, m->nv), copied(d->act, m->na),
-                   copied(d->mocap_pos, 3 * m->nmocap), copied(d->mocap_quat, 4 * m->nmocap),
-                   copied(d->qacc_warmstart, m->nv), d->time};
+    start_ = Start{copied(d->qpos, m->nq),
+                   copied(d->qvel, m->nv),
+                   copied(d->act, m->na),
+                   copied(d->mocap_pos, 3 * m->nmocap),
+                   copied(d->mocap_quat, 4 * m->nmocap),
+                   copied(d->qacc_warmstart, m->nv),
+                   d->time};
   }
   std::copy(start_->qpos.begin(), start_->qpos.end(), d->qpos);
   std::copy(start_->qvel.begin(), start_->qvel.end(), d->qvel);

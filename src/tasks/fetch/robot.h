@@ -43,11 +43,11 @@ class Robot final : public Embodiment {
   void set_up(sim::Physics& physics, const TaskInfo& task, int substeps) const;
 
   int mocap_, gripper_, grip_, weld_;
-  std::array<int, 2> fingers_;         // joints r, l (upstream's robot qpos order)
-  std::array<int, 2> finger_bodies_;   // r, l
+  std::array<int, 2> fingers_;            // joints r, l (upstream's robot qpos order)
+  std::array<int, 2> finger_bodies_;      // r, l
   std::array<int, 2> actuators_{-1, -1};  // r, l; -1: blocked fingers
-  int object_site_ = -1;               // `object0`; -1 in Reach
-  double step_seconds_ = 0.04;         // one env step: velocities are observed per step
+  int object_site_ = -1;                  // `object0`; -1 in Reach
+  double step_seconds_ = 0.04;            // one env step: velocities are observed per step
   std::optional<Start> start_;
 };
 
