@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <array>
 
 #include "core/error.h"
@@ -34,12 +35,24 @@ const std::vector<std::string>& FeedbackChannel::columns() {
   return names;
 }
 
+namespace {
+
+std::array<int64_t, 7> in_column_order(const FeedbackChannel::Counts& c) {
+  return {c.submitted, c.dropped, c.delivered, c.failed, c.repaired, c.late, c.written};
+}
+
+}  // namespace
+
 void FeedbackChannel::counts(std::span<double> out) const {
-  const Counts& c = counts_;
-  std::array<double, 7> values = {double(c.submitted), double(c.dropped),  double(c.delivered),
-                                  double(c.failed),    double(c.repaired), double(c.late),
-                                  double(c.written)};
-  std::copy(values.begin(), values.end(), out.begin());
+  std::ranges::transform(in_column_order(counts_), out.begin(),
+                         [](int64_t n) { return double(n); });
+}
+
+std::vector<std::pair<std::string, int64_t>> FeedbackChannel::named_totals() const {
+  std::vector<std::pair<std::string, int64_t>> out;
+  auto values = in_column_order(counts_);
+  for (size_t i = 0; i < values.size(); ++i) out.emplace_back(columns()[i].substr(3), values[i]);
+  return out;
 }
 
 void FeedbackChannel::reset() {

@@ -88,9 +88,12 @@ class FeedbackChannel {
     int64_t written = 0;    // episodes whose rows got a feedback embedding
   };
 
-  // The metrics.csv columns counts() fills, in Counts order.
+  // The metrics.csv columns counts() fills, in Counts order: each episode's row holds the counts
+  // as they stand when it ends (its own request and the deliveries it was due included).
   static const std::vector<std::string>& columns();
   void counts(std::span<double> out) const;
+  // The same counts named by their columns without "fb_", for summary.json.
+  std::vector<std::pair<std::string, int64_t>> named_totals() const;
   const Counts& totals() const { return counts_; }
 
   // Whether record() renders frames from the environment (a VLM backend) or reads only the

@@ -17,11 +17,13 @@ const std::vector<std::string> kSacColumns = {"critic_loss", "actor_loss", "alph
 const std::vector<std::string> kEvalColumns = {"step",        "episodes", "success",
                                                "success_any", "return",   "wall_s"};
 
-std::vector<std::string> metrics_header(const std::vector<std::string>& stat_columns) {
+std::vector<std::string> metrics_header(const std::vector<std::string>& stat_columns,
+                                        const std::vector<std::string>& count_columns) {
   std::vector<std::string> h = kEpisodeColumns;
   h.insert(h.end(), kSacColumns.begin(), kSacColumns.end());
   h.push_back("sps");
   h.insert(h.end(), stat_columns.begin(), stat_columns.end());
+  h.insert(h.end(), count_columns.begin(), count_columns.end());
   h.insert(h.end(), StageClock::columns().begin(), StageClock::columns().end());
   return h;
 }
@@ -58,18 +60,20 @@ std::string markdown_code(const std::string& text) {
 }  // namespace
 
 RunLogs::RunLogs(const RunDir& dir, const std::vector<std::string>& stat_columns,
-                 const std::string& config_toml, const TrainerState* state)
-    : metrics_(std::make_unique<CsvLog>(dir.metrics(), metrics_header(stat_columns),
+                 const std::vector<std::string>& count_columns, const std::string& config_toml,
+                 const TrainerState* state)
+    : metrics_(std::make_unique<CsvLog>(dir.metrics(), metrics_header(stat_columns, count_columns),
                                         state ? state->metrics_bytes : -1)),
       eval_(std::make_unique<CsvLog>(dir.eval(), kEvalColumns, state ? state->eval_bytes : -1)),
-      metrics_tags_(tags(CsvLogKind::metrics, metrics_header(stat_columns))),
+      metrics_tags_(tags(CsvLogKind::metrics, metrics_header(stat_columns, count_columns))),
       eval_tags_(tags(CsvLogKind::eval, kEvalColumns)) {
   prepare_event_files(dir, state);
   events_ = std::make_unique<EventFile>(dir.root);
   events_->text(state ? state->step : 0, std::string(kConfigTag), markdown_code(config_toml));
 }
 
-void RunLogs::episode(const TrainerState& s, double seconds, const std::vector<double>& times) {
+void RunLogs::episode(const TrainerState& s, double seconds, std::span<const double> counts,
+                      const std::vector<double>& times) {
   double n = std::max<int64_t>(s.episode_updates, 1);
   std::vector<double> row = {double(s.step),          double(s.episode),     s.episode_return,
                              double(s.success_final), double(s.success_any), double(s.episode_step),
@@ -77,6 +81,7 @@ void RunLogs::episode(const TrainerState& s, double seconds, const std::vector<d
   for (double sum : s.episode_losses) row.push_back(s.episode_updates ? sum / n : NAN);
   row.push_back(s.episode_step / std::max(seconds, 1e-9));
   for (double sum : s.episode_stats) row.push_back(s.episode_updates ? sum / n : NAN);
+  row.insert(row.end(), counts.begin(), counts.end());
   row.insert(row.end(), times.begin(), times.end());
   metrics_->row(row);
   events_->scalars(s.step, metrics_tags_, row);

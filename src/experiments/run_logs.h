@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -20,15 +21,18 @@ namespace lagea::experiments {
 
 class RunLogs {
  public:
-  // `stat_columns`: the method's columns, then the feedback channel's; `config_toml`: the
-  // run's config.toml. New logs (earlier event files removed), or with `state`, the logs of a
-  // resumed run cut back to state.metrics_bytes / eval_bytes and its step.
+  // `stat_columns`: the method's columns (means over an episode's updates); `count_columns`:
+  // the feedback channel's (values at the episode's end, none without feedback);
+  // `config_toml`: the run's config.toml. New logs (earlier event files removed), or with
+  // `state`, the logs of a resumed run cut back to state.metrics_bytes / eval_bytes and its step.
   RunLogs(const RunDir& dir, const std::vector<std::string>& stat_columns,
-          const std::string& config_toml, const TrainerState* state = nullptr);
+          const std::vector<std::string>& count_columns, const std::string& config_toml,
+          const TrainerState* state = nullptr);
 
-  // The finished episode of `state`, which took `seconds` of wall time; `times` its
-  // StageClock::columns() values.
-  void episode(const TrainerState& state, double seconds, const std::vector<double>& times);
+  // The finished episode of `state`, which took `seconds` of wall time; `counts` its
+  // count_columns values, `times` its StageClock::columns() values.
+  void episode(const TrainerState& state, double seconds, std::span<const double> counts,
+               const std::vector<double>& times);
   void eval(int64_t step, const EvalResult& result, double wall_s);
   // Current sizes, for a checkpoint.
   void sizes(TrainerState& state) const;

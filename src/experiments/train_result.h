@@ -22,6 +22,9 @@ struct TrainResult {
   double best_success = 0;         // best eval success_final
   int64_t first_solved_step = -1;  // first eval with success_final = 1, -1 if none
   int64_t diverged_episodes = 0;   // episodes the simulation's divergence ended
+  // feedback methods: the feedback channel's counts at the end (FeedbackChannel::columns()
+  // names without "fb_"); empty without feedback
+  std::vector<std::pair<std::string, int64_t>> feedback;
   // this session's wall time per env step by stage (StageClock), in ms
   std::vector<std::pair<std::string, double>> ms_per_step;
   // this session's GEMM multiply-adds (learn::linear) per env step after the warm-up

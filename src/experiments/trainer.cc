@@ -55,14 +55,9 @@ learn::ReplayLayout replay_layout(const TrainEnv& env, const FrameEncoder* frame
           method.spec().inputs.feedback ? method.text_dim() : 0};
 }
 
-// The metrics.csv columns after SAC's: the method's, then the feedback channel's.
-std::vector<std::string> stat_columns(const MethodRunner& method) {
-  std::vector<std::string> columns = method.columns();
-  if (method.spec().inputs.feedback) {
-    const auto& fb = FeedbackChannel::columns();
-    columns.insert(columns.end(), fb.begin(), fb.end());
-  }
-  return columns;
+// The feedback channel's metrics.csv columns: none without feedback.
+std::vector<std::string> count_columns(const MethodRunner& method) {
+  return method.spec().inputs.feedback ? FeedbackChannel::columns() : std::vector<std::string>{};
 }
 
 // A diverged simulation ends its episode (truncated, counted), not the run.
@@ -103,7 +98,7 @@ class Trainer {
         buffer_(replay_layout(*env_, frames(), method_), config_.replay.capacity),
         batch_(buffer_.layout(), config_.sac.batch_size),
         reward_(config_.sac.batch_size),
-        stats_(stat_columns(method_).size()),
+        stats_(method_.columns().size()),
         feedback_(make_feedback(config_, *env_, frames(), method_, dir_)),
         agents_(config_, env_->obs_dim(), env_->action_dim(), method_.method().relay()),
         action_(env_->action_dim()),
@@ -129,7 +124,7 @@ class Trainer {
       if (options_.restart) fs::remove(dir_.feedback()), fs::remove_all(dir_.cards());
       std::string toml = to_toml(config_);
       write_file_atomic(dir_.config(), toml);
-      logs_.emplace(dir_, stat_columns(method_), toml);
+      logs_.emplace(dir_, method_.columns(), count_columns(method_), toml);
       traces_.emplace(dir_.episodes());
       start_episode();
     }
@@ -148,6 +143,7 @@ class Trainer {
     progress_.finish();
     TrainResult result = state_.result(dir_.root, resumed_from_, interrupted, wall_s());
     result.ms_per_step = clock_.session();
+    if (feedback_) result.feedback = feedback_->named_totals();
     int64_t updating = state_.step - std::max(resumed_from_, config_.train.warmup);
     result.gemm_multiply_adds_per_step = updating > 0 ? double(multiply_adds) / updating : 0.0;
     write_file_atomic(dir_.summary(), summary_json(result, config_));
@@ -217,18 +213,16 @@ class Trainer {
   }
 
   void update() {
-    std::span<double> method_stats = std::span(stats_).first(method_.columns().size());
     for (int u = 0; u < config_.train.updates_per_step; ++u) {
       buffer_.sample(rng_, batch_);
       agents_.begin_update(batch_);  // relay's plain agent starts: it needs no shaped reward
       clock_.lap(Stage::kSample);
-      method_.begin(batch_, state_.step, reward_, method_stats);  // reward; heads start training
+      method_.begin(batch_, state_.step, reward_, stats_);  // reward; heads start training
       clock_.lap(Stage::kReward);
       learn::SacStats s = agents_.update(batch_, reward_);  // SAC; waits for the plain agent
       clock_.lap(Stage::kSac);
-      method_.finish(method_stats);  // heads done
+      method_.finish(stats_);  // heads done
       clock_.lap(Stage::kWaitHeads);
-      if (feedback_) feedback_->counts(std::span(stats_).subspan(method_stats.size()));
       state_.add_update(s, stats_);
     }
   }
@@ -254,7 +248,10 @@ class Trainer {
     Clock::time_point end = clock_.lap(Stage::kEpisodeEnd);
     double seconds =
         std::chrono::duration<double>(end - std::exchange(episode_start_, end)).count();
-    logs_->episode(state_, seconds, clock_.end_episode());
+    // the counts as they stand now, this episode's request and the deliveries it was due included
+    std::vector<double> counts(count_columns(method_).size());
+    if (feedback_) feedback_->counts(counts);
+    logs_->episode(state_, seconds, counts, clock_.end_episode());
     progress_.episode(state_.success_final);
     ++state_.episode;
     start_episode();
@@ -330,7 +327,7 @@ class Trainer {
     if (feedback_) feedback_->restore(in);
     method_.restore(in);
     obs_ = replay_episode(*env_, state_, episode_actions_, saved_obs, dir_);
-    logs_.emplace(dir_, stat_columns(method_), to_toml(config_), &state_);
+    logs_.emplace(dir_, method_.columns(), count_columns(method_), to_toml(config_), &state_);
     traces_.emplace(dir_.episodes(), state_.episode);
     wall_before_ = state_.wall_s;
   }
@@ -350,7 +347,7 @@ class Trainer {
   learn::ReplayBuffer buffer_;
   learn::Batch batch_;                       // read by the head training until method_.finish()
   std::vector<float> reward_;                // (batch) what SAC trains on
-  std::vector<double> stats_;                // (method + feedback columns) of the last update
+  std::vector<double> stats_;                // (method columns) of the last update
   std::optional<FeedbackChannel> feedback_;  // methods with feedback
   Agents agents_;
   std::vector<float> action_;           // (action_dim)
@@ -398,6 +395,8 @@ std::string summary_json(const TrainResult& r, const RunConfig& c) {
       {"first_solved_step", r.first_solved_step},
       {"diverged_episodes", r.diverged_episodes},
   };
+  // what became of the episodes' reflections, counted where the loop stood at the end
+  for (const auto& [name, count] : r.feedback) j["feedback"][name] = count;
   // this session's breakdown (NaN, e.g. nothing timed, is written as null) and arithmetic
   for (const auto& [stage, ms] : r.ms_per_step) j["ms_per_step"][stage] = ms;
   j["gemm_multiply_adds_per_step"] = r.gemm_multiply_adds_per_step;

@@ -31,7 +31,7 @@ struct TrainerState {
   int64_t diverged_episodes = 0;  // over the run
   int64_t episode_updates = 0;
   std::array<double, 6> episode_losses{};  // sums over the episode's updates, metrics.csv order
-  std::vector<double> episode_stats;       // (method + feedback stats) sums over its updates
+  std::vector<double> episode_stats;       // (method stats) sums over its updates
   EvalResult last_eval;
   int64_t last_eval_step = -1;
   double best_success = 0;
@@ -44,7 +44,7 @@ struct TrainerState {
   void begin_episode(uint64_t seed);
   // One env step stored at replay row `row`: the episode's and the run's counters.
   void add_step(int64_t row, double reward, bool success, bool diverged);
-  // One update's SAC statistics and method + feedback statistics, summed over the episode.
+  // One update's SAC statistics and method statistics, summed over the episode.
   void add_update(const learn::SacStats& sac, std::span<const double> stats);
   // An evaluation at the current step.
   void add_eval(const EvalResult& result);

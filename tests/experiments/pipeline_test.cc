@@ -489,9 +489,34 @@ TEST_P(EveryMethod, TrainsThreeEpisodesWithFiniteLosses) {
   bool feedback = GetParam() == "lagea";
   EXPECT_EQ(run.feedback.size(), feedback ? 3u : 0u);  // drained at the closing checkpoint
   if (!feedback) return;
-  // episode 0's feedback entered its rows when episode 1 ended (delivery.lag 1)
-  EXPECT_EQ(run.column("fb_episodes_written").back(), 1);
+  // episodes 0 and 1's feedback entered their rows when episodes 1 and 2 ended (delivery.lag 1)
+  EXPECT_EQ(run.column("fb_episodes_written").back(), 2);
   for (double l : run.column("loss_bce")) EXPECT_TRUE(std::isfinite(l));  // heads train
+}
+
+// Episode N's metrics.csv row counts the reflections as they stand when N ends: its own request
+// and the deliveries due at its end (episode N - lag's), not the previous episode's counts;
+// summary.json has the totals of the last row.
+TEST(FeedbackCounts, EachRowCountsItsOwnEpisodeAndTheSummaryHasTheTotals) {
+  for (int lag : {0, 1}) {
+    SCOPED_TRACE(fmt::format("delivery.lag {}", lag));
+    LoopRun run =
+        run_loop({"counts", "lagea", {fmt::format("delivery.lag={}", lag)}}, 3 * kHorizon);
+    std::vector<double> submitted = run.column("fb_submitted");
+    std::vector<double> delivered = run.column("fb_delivered");
+    std::vector<double> written = run.column("fb_episodes_written");
+    ASSERT_EQ(submitted.size(), 3u);
+    for (int n = 0; n < 3; ++n) {
+      EXPECT_EQ(submitted[n], n + 1) << "episode " << n;
+      EXPECT_EQ(delivered[n], std::max(0, n + 1 - lag)) << "episode " << n;
+      EXPECT_EQ(written[n], delivered[n]) << "episode " << n;  // the critic never fails
+    }
+    auto summary = nlohmann::json::parse(read_file(RunDir{run.result.run_dir}.summary()));
+    const auto& totals = summary.at("feedback");
+    for (const auto& column : FeedbackChannel::columns()) {
+      EXPECT_EQ(totals.at(column.substr(3)).get<double>(), run.column(column).back()) << column;
+    }
+  }
 }
 
 // A tiny-config run of `method` in `dir` to `steps` (continuing it when `resume`).
