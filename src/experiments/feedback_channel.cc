@@ -7,6 +7,7 @@
 #include <array>
 
 #include "core/error.h"
+#include "experiments/run_dir.h"
 
 namespace lagea::experiments {
 
@@ -39,6 +40,43 @@ namespace {
 
 std::array<int64_t, 7> in_column_order(const FeedbackChannel::Counts& c) {
   return {c.submitted, c.dropped, c.delivered, c.failed, c.repaired, c.late, c.written};
+}
+
+// A step's privileged state as numbers, for the checkpoint: StepInfo's padding would be
+// whatever the stack held.
+constexpr size_t kInfoNumbers = 17;
+static_assert(sizeof(env::StepInfo) == 128, "a new StepInfo field needs a place in to_numbers");
+
+std::vector<double> to_numbers(const std::vector<env::StepInfo>& infos) {
+  std::vector<double> out;
+  out.reserve(infos.size() * kInfoNumbers);
+  for (const auto& i : infos) {
+    out.push_back(i.success);
+    for (const auto* v : {&i.hand, &i.tcp, &i.object, &i.goal})
+      out.insert(out.end(), v->begin(), v->end());
+    out.insert(out.end(), {i.finger_opening, double(i.num_contacts), double(i.object_grasped),
+                           double(i.elapsed_steps)});
+  }
+  return out;
+}
+
+std::vector<env::StepInfo> from_numbers(const std::vector<double>& numbers) {
+  if (numbers.size() % kInfoNumbers != 0)
+    fail("checkpoint record 'feedback.episode_infos' is malformed");
+  std::vector<env::StepInfo> out(numbers.size() / kInfoNumbers);
+  const double* x = numbers.data();
+  for (auto& i : out) {
+    i.success = *x++ != 0;
+    for (auto* v : {&i.hand, &i.tcp, &i.object, &i.goal}) {
+      std::copy_n(x, 3, v->begin());
+      x += 3;
+    }
+    i.finger_opening = *x++;
+    i.num_contacts = static_cast<int>(*x++);
+    i.object_grasped = *x++ != 0;
+    i.elapsed_steps = static_cast<int>(*x++);
+  }
+  return out;
 }
 
 }  // namespace
@@ -117,6 +155,7 @@ void FeedbackChannel::collect() {
   for (const auto& d : async_->poll()) {
     if (!log_) log_ = std::make_unique<feedback::FeedbackLog>(log_path_.string());
     log_->write(d);
+    ++log_lines_;
     auto it = pending_.find(static_cast<int64_t>(d.episode));
     if (it == pending_.end()) continue;
     Pending& p = it->second;
@@ -164,24 +203,19 @@ void FeedbackChannel::apply(int64_t episode, Pending& p, learn::ReplayBuffer& bu
 }
 
 void FeedbackChannel::save(learn::ArchiveWriter& out) const {
-  out.put_vector("feedback.episode_infos", episode_infos_);
+  out.put_vector("feedback.episode_infos", to_numbers(episode_infos_));
   out.put_value("feedback.counts", counts_);
   save_pending(out);
-  namespace fs = std::filesystem;
-  int64_t log_bytes = fs::exists(log_path_) ? static_cast<int64_t>(fs::file_size(log_path_)) : 0;
-  out.put_value("feedback.log_bytes", log_bytes);
+  out.put_value("feedback.log_lines", log_lines_);
 }
 
 void FeedbackChannel::restore(const learn::ArchiveReader& in) {
-  namespace fs = std::filesystem;
-  episode_infos_ = in.get_vector<env::StepInfo>("feedback.episode_infos");
+  episode_infos_ = from_numbers(in.get_vector<double>("feedback.episode_infos"));
   counts_ = in.get_value<Counts>("feedback.counts");
   restore_pending(in);
   // reflections logged after the checkpoint belong to a future this run no longer has
-  auto log_bytes = in.get_value<int64_t>("feedback.log_bytes");
-  if (fs::exists(log_path_) && static_cast<int64_t>(fs::file_size(log_path_)) > log_bytes) {
-    fs::resize_file(log_path_, static_cast<uintmax_t>(log_bytes));
-  }
+  log_lines_ = in.get_value<int64_t>("feedback.log_lines");
+  cut_to_lines(log_path_, log_lines_);
   // the episode in progress: its privileged states again (frames for a VLM are not kept)
   recorder_ = empty_record_;
   for (const auto& info : episode_infos_) recorder_.add(info);

@@ -147,6 +147,7 @@ class FeedbackChannel {
   std::vector<env::StepInfo> episode_infos_;  // (T) privileged states, to rebuild on resume
   std::map<int64_t, Pending> pending_;        // episode id -> rows waiting for feedback
   std::unique_ptr<feedback::FeedbackLog> log_;
+  int64_t log_lines_ = 0;  // feedback.jsonl's lines, which a resume cuts it back to
   Counts counts_;
   bool warned_ = false;                             // the failure-rate warning was given
   std::unique_ptr<feedback::AsyncFeedback> async_;  // last member: its workers stop first

@@ -6,6 +6,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <ctime>
@@ -72,23 +73,33 @@ bool run_dir_in_use(const RunDir& dir) {
   return held;
 }
 
-CsvLog::CsvLog(fs::path path, const std::vector<std::string>& header, int64_t resume_bytes)
-    : path_(std::move(path)), columns_(static_cast<int>(header.size())) {
-  if (resume_bytes >= 0) {
-    if (!fs::exists(path_) || static_cast<int64_t>(fs::file_size(path_)) < resume_bytes) {
-      fail("cannot resume '{}': the checkpoint expects at least {} bytes of it", path_.string(),
-           resume_bytes);
-    }
-    fs::resize_file(path_, resume_bytes);
+bool cut_to_lines(const fs::path& path, int64_t lines) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  uintmax_t offset = 0;
+  std::string line;
+  for (int64_t n = 0; n < lines; ++n) {
+    if (!std::getline(in, line) || in.eof()) return false;  // a last line without \n is cut
+    offset += line.size() + 1;
   }
-  file_ = std::fopen(path_.c_str(), resume_bytes >= 0 ? "ab" : "wb");
+  in.close();
+  fs::resize_file(path, offset);
+  return true;
+}
+
+CsvLog::CsvLog(fs::path path, const std::vector<std::string>& header, int64_t resume_rows)
+    : path_(std::move(path)), columns_(static_cast<int>(header.size())) {
+  if (resume_rows >= 0 && !cut_to_lines(path_, resume_rows + 1)) {
+    fail("cannot resume '{}': the checkpoint expects at least {} rows in it", path_.string(),
+         resume_rows);
+  }
+  file_ = std::fopen(path_.c_str(), resume_rows >= 0 ? "ab" : "wb");
   if (!file_) fail("cannot write '{}': {}", path_.string(), std::strerror(errno));
-  bytes_ = resume_bytes >= 0 ? resume_bytes : 0;
-  if (resume_bytes < 0) {
+  rows_ = std::max<int64_t>(resume_rows, 0);
+  if (resume_rows < 0) {
     std::string line = fmt::format("{}\n", fmt::join(header, ","));
     std::fputs(line.c_str(), file_);
     std::fflush(file_);
-    bytes_ += static_cast<int64_t>(line.size());
   }
 }
 
@@ -103,7 +114,7 @@ void CsvLog::row(const std::vector<double>& values) {
   if (std::fputs(line.c_str(), file_) < 0 || std::fflush(file_) != 0) {
     fail("cannot append to '{}': {}", path_.string(), std::strerror(errno));
   }
-  bytes_ += static_cast<int64_t>(line.size());
+  ++rows_;
 }
 
 int CsvTable::column(const std::string& name) const {

@@ -1,7 +1,7 @@
 // A run directory and the append-only CSV logs in it:
 //   config.toml   the effective configuration      metrics.csv  one row per training episode
 //   eval.csv      one row per evaluation           summary.json the run's outcome
-//   curves.png/.svg learning curves (plot.h)       checkpoints/latest.ckpt
+//   curves.png/.svg learning curves (plot.h)       checkpoints/latest.ckpt (+ latest.wall_s)
 //   feedback.jsonl one line per reflection           .lock        held by the process training it
 //   where.jsonl   one line per session: host, Slurm ids (where_ran.h)
 //   events.out.tfevents.<time>.<host>  TensorBoard, one per session (event_file.h)
@@ -30,6 +30,8 @@ struct RunDir {
   std::filesystem::path cards() const { return root / "cards"; }
   std::filesystem::path checkpoints() const { return root / "checkpoints"; }
   std::filesystem::path latest_checkpoint() const { return checkpoints() / "latest.ckpt"; }
+  // the run's wall time up to the latest checkpoint, beside it: the checkpoint holds no clock
+  std::filesystem::path checkpoint_wall_s() const { return checkpoints() / "latest.wall_s"; }
   std::filesystem::path feedback() const { return root / "feedback.jsonl"; }
   std::filesystem::path lock() const { return root / ".lock"; }
   std::filesystem::path where() const { return root / "where.jsonl"; }
@@ -61,27 +63,32 @@ std::string default_run_name(const std::string& task, const std::string& method,
 void write_file_atomic(const std::filesystem::path& path, const std::string& text);
 std::string read_file(const std::filesystem::path& path);
 
+// Cuts the file at `path` back to its first `lines` lines (what a checkpoint recorded: lines,
+// not bytes, so that a checkpoint does not depend on how wide a logged clock value was).
+// Returns false, changing nothing, when it has fewer lines or does not exist.
+bool cut_to_lines(const std::filesystem::path& path, int64_t lines);
+
 // A CSV file with a fixed header, written row by row and flushed after each row so a crash
 // loses nothing already logged.
 class CsvLog {
  public:
-  // Creates the file with `header`, or, with resume_bytes >= 0, cuts an existing file back to
-  // that size (what a checkpoint recorded) and appends after it.
+  // Creates the file with `header`, or, with resume_rows >= 0, cuts an existing file back to
+  // its header and that many rows (what a checkpoint recorded) and appends after them.
   CsvLog(std::filesystem::path path, const std::vector<std::string>& header,
-         int64_t resume_bytes = -1);
+         int64_t resume_rows = -1);
   ~CsvLog();
   CsvLog(const CsvLog&) = delete;
   CsvLog& operator=(const CsvLog&) = delete;
 
   void row(const std::vector<double>& values);
-  int64_t bytes() const { return bytes_; }
+  int64_t rows() const { return rows_; }
   int columns() const { return columns_; }
 
  private:
   std::filesystem::path path_;
   std::FILE* file_ = nullptr;
   int columns_;
-  int64_t bytes_ = 0;
+  int64_t rows_ = 0;
 };
 
 // Column name -> values, read back from a CSV log (for plots and reports).

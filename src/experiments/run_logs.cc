@@ -63,8 +63,8 @@ RunLogs::RunLogs(const RunDir& dir, const std::vector<std::string>& stat_columns
                  const std::vector<std::string>& count_columns, const std::string& config_toml,
                  const TrainerState* state)
     : metrics_(std::make_unique<CsvLog>(dir.metrics(), metrics_header(stat_columns, count_columns),
-                                        state ? state->metrics_bytes : -1)),
-      eval_(std::make_unique<CsvLog>(dir.eval(), kEvalColumns, state ? state->eval_bytes : -1)),
+                                        state ? state->metrics_rows : -1)),
+      eval_(std::make_unique<CsvLog>(dir.eval(), kEvalColumns, state ? state->eval_rows : -1)),
       metrics_tags_(tags(CsvLogKind::metrics, metrics_header(stat_columns, count_columns))),
       eval_tags_(tags(CsvLogKind::eval, kEvalColumns)) {
   prepare_event_files(dir, state);
@@ -95,8 +95,8 @@ void RunLogs::eval(int64_t step, const EvalResult& r, double wall_s) {
 }
 
 void RunLogs::sizes(TrainerState& state) const {
-  state.metrics_bytes = metrics_->bytes();
-  state.eval_bytes = eval_->bytes();
+  state.metrics_rows = metrics_->rows();
+  state.eval_rows = eval_->rows();
 }
 
 }  // namespace lagea::experiments

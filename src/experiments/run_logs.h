@@ -24,7 +24,7 @@ class RunLogs {
   // `stat_columns`: the method's columns (means over an episode's updates); `count_columns`:
   // the feedback channel's (values at the episode's end, none without feedback);
   // `config_toml`: the run's config.toml. New logs (earlier event files removed), or with
-  // `state`, the logs of a resumed run cut back to state.metrics_bytes / eval_bytes and its step.
+  // `state`, the logs of a resumed run cut back to state.metrics_rows / eval_rows and its step.
   RunLogs(const RunDir& dir, const std::vector<std::string>& stat_columns,
           const std::vector<std::string>& count_columns, const std::string& config_toml,
           const TrainerState* state = nullptr);
@@ -34,7 +34,7 @@ class RunLogs {
   void episode(const TrainerState& state, double seconds, std::span<const double> counts,
                const std::vector<double>& times);
   void eval(int64_t step, const EvalResult& result, double wall_s);
-  // Current sizes, for a checkpoint.
+  // Current rows, for a checkpoint.
   void sizes(TrainerState& state) const;
 
  private:

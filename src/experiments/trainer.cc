@@ -86,6 +86,13 @@ std::vector<float> replay_episode(TrainEnv& env, const TrainerState& state,
   return obs;
 }
 
+// The run's wall time up to its latest checkpoint, 0 where it is missing: a clock value only,
+// the run goes on without it.
+double checkpoint_wall_s(const RunDir& dir) {
+  if (!fs::exists(dir.checkpoint_wall_s())) return 0;
+  return std::strtod(read_file(dir.checkpoint_wall_s()).c_str(), nullptr);
+}
+
 class Trainer {
  public:
   Trainer(TrainOptions& o)
@@ -300,7 +307,7 @@ class Trainer {
   void checkpoint() {
     if (feedback_) feedback_->drain();
     logs_->sizes(state_);
-    state_.wall_s = wall_s();
+    double wall = wall_s();
     learn::ArchiveWriter out(dir_.latest_checkpoint().string());
     save_trainer_state(out, state_, rng_, obs_, episode_actions_);
     agents_.save(out);
@@ -309,6 +316,8 @@ class Trainer {
     if (feedback_) feedback_->save(out);
     method_.save(out);
     out.commit();
+    // a kill between the two loses only this checkpoint's share of summary.json's wall_s
+    write_file_atomic(dir_.checkpoint_wall_s(), fmt::format("{}\n", wall));
     clock_.lap(Stage::kCheckpoint);
   }
 
@@ -329,7 +338,7 @@ class Trainer {
     obs_ = replay_episode(*env_, state_, episode_actions_, saved_obs, dir_);
     logs_.emplace(dir_, method_.columns(), count_columns(method_), to_toml(config_), &state_);
     traces_.emplace(dir_.episodes(), state_.episode);
-    wall_before_ = state_.wall_s;
+    wall_before_ = checkpoint_wall_s(dir_);
   }
 
   const FrameEncoder* frames() const { return frames_ ? &*frames_ : nullptr; }

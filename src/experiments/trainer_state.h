@@ -36,9 +36,10 @@ struct TrainerState {
   int64_t last_eval_step = -1;
   double best_success = 0;
   int64_t first_solved_step = -1;
-  int64_t metrics_bytes = 0;  // metrics.csv / eval.csv sizes at the checkpoint: resume cuts back
-  int64_t eval_bytes = 0;
-  double wall_s = 0;  // wall time of the run up to the checkpoint
+  // metrics.csv / eval.csv rows at the checkpoint, where resume cuts back to (rows, not bytes:
+  // their clock columns' widths would make the checkpoint differ from run to run)
+  int64_t metrics_rows = 0;
+  int64_t eval_rows = 0;
 
   // A new episode from reset seed `seed`: its counters and sums start over.
   void begin_episode(uint64_t seed);
@@ -60,9 +61,13 @@ struct TrainerState {
     v("success_final", success_final), v("diverged", diverged);
     v("diverged_episodes", diverged_episodes);
     v("episode_updates", episode_updates), v("episode_losses", episode_losses);
-    v("last_eval", last_eval), v("last_eval_step", last_eval_step);
+    // field by field: the struct's padding would be whatever the stack held
+    v("last_eval.episodes", last_eval.episodes);
+    v("last_eval.success_final", last_eval.success_final);
+    v("last_eval.success_any", last_eval.success_any);
+    v("last_eval.mean_return", last_eval.mean_return), v("last_eval_step", last_eval_step);
     v("best_success", best_success), v("first_solved_step", first_solved_step);
-    v("metrics_bytes", metrics_bytes), v("eval_bytes", eval_bytes), v("wall_s", wall_s);
+    v("metrics_rows", metrics_rows), v("eval_rows", eval_rows);
   }
 };
 

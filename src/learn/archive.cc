@@ -14,7 +14,7 @@ namespace lagea::learn {
 namespace {
 
 constexpr char kMagic[8] = {'L', 'A', 'G', 'E', 'A', 'C', 'K', 'P'};
-constexpr uint32_t kVersion = 1;
+constexpr uint32_t kVersion = 2;  // 2: no addresses, padding or clock values in the records
 
 struct Header {
   char magic[8];

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "learn/adam_state.h"
 #include "learn/linear.h"
 
 namespace lagea::learn {
@@ -240,9 +241,9 @@ void Sac::save(ArchiveWriter& out, const std::string& prefix) const {
   };
   auto networks = m.networks();
   for (size_t i = 0; i < networks.size(); ++i) archive.write(kNetworks[i], networks[i].detach());
-  nested("actor_opt", [&](auto& a) { m.actor_opt.save(a); });
-  nested("critic_opt", [&](auto& a) { m.critic_opt.save(a); });
-  nested("alpha_opt", [&](auto& a) { m.alpha_opt.save(a); });
+  nested("actor_opt", [&](auto& a) { save_adam(m.actor_opt, a); });
+  nested("critic_opt", [&](auto& a) { save_adam(m.critic_opt, a); });
+  nested("alpha_opt", [&](auto& a) { save_adam(m.alpha_opt, a); });
   archive.write("log_alpha", m.log_alpha.detach());
   archive.write("generator", m.gen.get_state());
   std::ostringstream bytes;
@@ -274,9 +275,9 @@ void Sac::restore(const ArchiveReader& in, const std::string& prefix) {
       torch::NoGradGuard no_grad;
       networks[i].copy_(saved);
     }
-    nested("actor_opt", [&](auto& a) { m.actor_opt.load(a); });
-    nested("critic_opt", [&](auto& a) { m.critic_opt.load(a); });
-    nested("alpha_opt", [&](auto& a) { m.alpha_opt.load(a); });
+    nested("actor_opt", [&](auto& a) { load_adam(m.actor_opt, a); });
+    nested("critic_opt", [&](auto& a) { load_adam(m.critic_opt, a); });
+    nested("alpha_opt", [&](auto& a) { load_adam(m.alpha_opt, a); });
     torch::Tensor log_alpha, state;
     archive.read("log_alpha", log_alpha);
     archive.read("generator", state);

@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "learn/adam_state.h"
 #include "learn/linear.h"
 #include "shaping/state_archive.h"
 
@@ -74,7 +75,7 @@ void ProjectionHeads::save(torch::serialize::OutputArchive& archive) const {
                          std::pair{"feedback", &impl_->feedback}}) {
     write_nested(archive, name, [m](auto& sub) { (*m)->save(sub); });
   }
-  write_nested(archive, "adam", [this](auto& sub) { impl_->adam->save(sub); });
+  write_nested(archive, "adam", [this](auto& sub) { learn::save_adam(*impl_->adam, sub); });
 }
 
 void ProjectionHeads::load(torch::serialize::InputArchive& archive) {
@@ -82,7 +83,7 @@ void ProjectionHeads::load(torch::serialize::InputArchive& archive) {
                          std::pair{"feedback", &impl_->feedback}}) {
     read_nested(archive, name, [m](auto& sub) { (*m)->load(sub); });
   }
-  read_nested(archive, "adam", [this](auto& sub) { impl_->adam->load(sub); });
+  read_nested(archive, "adam", [this](auto& sub) { learn::load_adam(*impl_->adam, sub); });
 }
 
 }  // namespace lagea::shaping

@@ -37,7 +37,8 @@ at::Tensor EmbeddingStore::sample(int64_t n, Rng& rng) const {
 }
 
 void EmbeddingStore::save(torch::serialize::OutputArchive& archive) const {
-  archive.write("rows", data_.defined() ? data_.slice(0, 0, size_) : torch::empty({0, 0}));
+  // a copy: a slice would write the whole grown storage, rows never filled included
+  archive.write("rows", data_.defined() ? data_.slice(0, 0, size_).clone() : torch::empty({0, 0}));
   write_number(archive, "next", static_cast<double>(next_));
 }
 

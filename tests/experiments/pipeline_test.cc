@@ -534,6 +534,25 @@ TrainResult train_tiny(const std::string& method, const fs::path& dir, int64_t s
   return train(std::move(o));
 }
 
+// The same seed and config write the same checkpoint bytes: no padding, addresses (torch's
+// optimizer state keys), unfilled storage (a grown store's slice) or clock values in it.
+class CheckpointBytes : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CheckpointBytes, TwoRunsOfOneSeedWriteIdenticalCheckpoints) {
+  std::string checkpoint[2];
+  for (int run = 0; run < 2; ++run) {
+    TrainOptions o;
+    o.config = tiny_config(GetParam(), {fmt::format("eval.every={}", kHorizon)});
+    o.config.train.steps = 2 * kHorizon;
+    o.run_dir = test_dir(std::to_string(run));
+    o.out = nullptr;
+    checkpoint[run] = read_file(RunDir{train(std::move(o)).run_dir}.latest_checkpoint());
+  }
+  ASSERT_EQ(checkpoint[0].size(), checkpoint[1].size());
+  auto [a, b] = std::ranges::mismatch(checkpoint[0], checkpoint[1]);
+  EXPECT_TRUE(a == checkpoint[0].end()) << "first difference at byte " << a - checkpoint[0].begin();
+}
+
 // A SAC agent of a run's latest checkpoint ("agent." the main one, "plain." relay RL's), as one
 // vector.
 std::vector<float> agent_parameters(const fs::path& dir, const std::string& prefix = "agent.") {
@@ -600,6 +619,8 @@ std::string method_test_name(const ::testing::TestParamInfo<std::string>& info) 
   return n;
 }
 
+INSTANTIATE_TEST_SUITE_P(Methods, CheckpointBytes, ::testing::Values("sac", "lagea"),
+                         method_test_name);
 INSTANTIATE_TEST_SUITE_P(Methods, ResumeExactly, ::testing::Values("relay", "furl", "lagea"),
                          method_test_name);
 INSTANTIATE_TEST_SUITE_P(Methods, Overlapped, ::testing::Values("relay", "furl", "lagea"),
