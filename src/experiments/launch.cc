@@ -1,6 +1,10 @@
 #include "experiments/launch.h"
 
 #include <fmt/format.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include "core/error.h"
 #include "env/video.h"
@@ -21,6 +25,50 @@ std::vector<std::string> flag_assignments(const TrainArgs& a) {
   if (a.seed) out.push_back(fmt::format("env.seed={}", *a.seed));
   if (a.threads) out.push_back(fmt::format("train.threads={}", *a.threads));
   return out;
+}
+
+// Why `path` cannot be written into (access(2): permission bits, or for root an immutable
+// directory or a read-only file system), or "" when it can.
+std::string unwritable(const fs::path& path) {
+  if (::access(path.c_str(), W_OK | X_OK) == 0) return "";
+  return std::strerror(errno);
+}
+
+// The directory a new run will create at `dir`: refused, before anything is written, when it is
+// a file, lies under a file, or its nearest existing ancestor cannot be written into.
+void check_new_run_dir(const fs::path& dir) {
+  if (fs::exists(dir) && !fs::is_directory(dir)) {
+    fail("run directory '{}' is a file (expected a directory, or a path that does not exist yet)",
+         dir.string());
+  }
+  fs::path existing = fs::absolute(dir);
+  while (!fs::exists(existing) && existing.has_relative_path()) existing = existing.parent_path();
+  if (!fs::is_directory(existing)) {
+    fail("cannot create run directory '{}': '{}' is a file (expected a directory)", dir.string(),
+         existing.string());
+  }
+  if (std::string why = unwritable(existing); !why.empty()) {
+    fail("cannot {} run directory '{}': '{}' is not writable ({})",
+         existing == fs::absolute(dir) ? "write into" : "create", dir.string(), existing.string(),
+         why);
+  }
+}
+
+// A run to continue at `dir`: refused when it is not a directory or cannot be written into
+// (nor its checkpoints/), before any training that could not be saved.
+void check_resumed_run_dir(const fs::path& dir) {
+  if (fs::exists(dir) && !fs::is_directory(dir)) {
+    fail("cannot resume '{}': it is a file (expected a run directory)", dir.string());
+  }
+  for (const fs::path& d : {dir, RunDir{dir}.checkpoints()}) {
+    if (!fs::is_directory(d)) continue;  // config.toml's check names what is missing
+    if (std::string why = unwritable(d); !why.empty()) {
+      fail(
+          "cannot resume '{}': '{}' is not writable ({}; the run writes its logs and checkpoints "
+          "there)",
+          dir.string(), d.string(), why);
+    }
+  }
 }
 
 RunConfig load_run_config(const fs::path& dir) {
@@ -45,6 +93,7 @@ TrainOptions plan_training(const TrainArgs& args) {
           "to branch a run)",
           args.resume, args.run_dir);
     }
+    check_resumed_run_dir(args.resume);
     options.config = load_run_config(args.resume);
     options.run_dir = args.resume;
     // stopped before its first checkpoint: nothing to continue, so start it over, same config
@@ -60,6 +109,7 @@ TrainOptions plan_training(const TrainArgs& args) {
         args.run_dir.empty()
             ? fs::path("runs") / default_run_name(c.env.task, c.train.method, c.env.seed)
             : fs::path(args.run_dir);
+    check_new_run_dir(options.run_dir);
     if (fs::exists(RunDir{options.run_dir}.config())) {
       fail("run directory '{}' already holds a run (use --resume {} to continue it)",
            options.run_dir.string(), options.run_dir.string());

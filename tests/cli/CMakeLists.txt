@@ -37,3 +37,15 @@ add_test(NAME cli.EventFilesReadBackIndependentlyAcrossAResumeAndFiguresDrawn
                  ${CMAKE_SOURCE_DIR}/src/experiments ${CMAKE_BINARY_DIR}/test-tmp/event_file_test)
 set_tests_properties(cli.EventFilesReadBackIndependentlyAcrossAResumeAndFiguresDrawn
                      PROPERTIES TIMEOUT 300)
+
+# Each filesystem problem of a run directory gets its own one-line message naming the path and
+# what was expected, before anything is written (docs/failures.md). The read-only cases are
+# skipped where they cannot be made (root without chattr +i).
+add_test(NAME cli.RunDirThatIsAFileOrUnderAFileIsRefusedNamingIt
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/filesystem_errors_test.sh $<TARGET_FILE:lagea>
+                 ${CMAKE_BINARY_DIR}/test-tmp/filesystem_errors_files files)
+add_test(NAME cli.ReadOnlyRunDirsAreRefusedBeforeAnythingIsWritten
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/filesystem_errors_test.sh $<TARGET_FILE:lagea>
+                 ${CMAKE_BINARY_DIR}/test-tmp/filesystem_errors_readonly readonly)
+set_tests_properties(cli.ReadOnlyRunDirsAreRefusedBeforeAnythingIsWritten
+                     PROPERTIES SKIP_RETURN_CODE 77)
