@@ -49,3 +49,18 @@ add_test(NAME cli.ReadOnlyRunDirsAreRefusedBeforeAnythingIsWritten
                  ${CMAKE_BINARY_DIR}/test-tmp/filesystem_errors_readonly readonly)
 set_tests_properties(cli.ReadOnlyRunDirsAreRefusedBeforeAnythingIsWritten
                      PROPERTIES SKIP_RETURN_CODE 77)
+
+# kill -9 at seeded moments (a random one, during a checkpoint write, before the first
+# checkpoint) of sac and lagea runs, each resumed to the end and compared with an uninterrupted
+# run: three trials of scripts/crash_campaign.sh with tiny networks (docs/failures.md has the
+# 20-trial campaign's result).
+add_test(NAME cli.KilledRunsResumeToTheUninterruptedResult
+         COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/crash_campaign.sh --trials 3 --steps 1000
+                 --work ${CMAKE_BINARY_DIR}/test-tmp/crash_campaign
+                 --set train.checkpoint_every=400 --set frames.size=16
+                 --set image_encoder.pixels.preprocess.size=8 --set text_encoder.hash.dim=192
+                 --set sac.hidden=32 --set sac.batch_size=32 --set replay.capacity=4000
+                 --set shaping.heads.hidden=32 --set shaping.heads.out=16
+                 --set shaping.ranking.store_capacity=2000 --set shaping.ranking.sample=32)
+set_tests_properties(cli.KilledRunsResumeToTheUninterruptedResult
+                     PROPERTIES ENVIRONMENT LAGEA=$<TARGET_FILE:lagea> TIMEOUT 180)
