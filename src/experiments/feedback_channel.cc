@@ -16,7 +16,7 @@ FeedbackChannel::FeedbackChannel(const FeedbackChannelOptions& o, const TrainEnv
                                  std::string instruction)
     : delivery_(o.delivery),
       key_frames_by_vlm_(o.key_frames_by_vlm),
-      vlm_frames_(o.feedback.vlm != "builtin"),
+      vlm_frames_(feedback::backend_sees_frames(o.feedback.vlm)),
       camera_(o.camera),
       log_path_(o.log_path),
       method_(method),

@@ -1,6 +1,8 @@
 #include "experiments/run_config.h"
 
+#include <filesystem>
 #include <thread>
+#include <tuple>
 
 #include "core/config.h"
 #include "core/error.h"
@@ -16,6 +18,35 @@ void configure(RunConfig& config, const std::string& file, const std::vector<std
   validate(changed);
   config = std::move(changed);
 }
+
+namespace {
+
+// feedback.vlm = replay:RUN/feedback.jsonl serves RUN's reflections by episode id: only a run of
+// the same task, variant and seed has those episodes, which RUN/config.toml says.
+void check_replay_source(const RunConfig& c) {
+  if (!c.feedback.vlm.starts_with("replay:")) return;
+  std::filesystem::path log = c.feedback.vlm.substr(7);
+  std::filesystem::path source_toml = log.parent_path() / "config.toml";
+  if (!std::filesystem::is_regular_file(log) || !std::filesystem::exists(source_toml)) {
+    fail(
+        "config key 'feedback.vlm': '{}' is not a run's feedback.jsonl (expected "
+        "RUN/feedback.jsonl "
+        "with RUN/config.toml beside it)",
+        log.string());
+  }
+  RunConfig source;
+  configure(source, source_toml.string(), {});
+  const auto& [task, variant, seed] =
+      std::tie(source.env.task, source.env.variant, source.env.seed);
+  if (task != c.env.task || variant != c.env.variant || seed != c.env.seed) {
+    fail(
+        "config key 'feedback.vlm': '{}' holds the reflections of task {} ({}) seed {}; this run "
+        "is task {} ({}) seed {} (a replay serves the episodes of the same task, variant and seed)",
+        log.string(), task, variant, seed, c.env.task, c.env.variant, c.env.seed);
+  }
+}
+
+}  // namespace
 
 void validate(const RunConfig& c) {
   RunConfig copy = c;  // each key's own range (core/bounds.h), also for configs built in code
@@ -41,6 +72,7 @@ void validate(const RunConfig& c) {
         "shapes the sparse task reward (use env.reward=sparse)",
         c.train.method);
   }
+  check_replay_source(c);
 }
 
 std::string to_toml(RunConfig config) { return lagea::to_toml(config_fields(config)); }

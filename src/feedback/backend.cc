@@ -24,10 +24,13 @@ std::unique_ptr<Backend> make_backend(const FeedbackConfig& config, uint64_t see
   if (config.vlm.starts_with("openai:")) {
     return make_openai_backend(config.vlm.substr(7), config);
   }
+  if (config.vlm.starts_with("replay:")) return make_replay_backend(config.vlm.substr(7));
   fail(
-      "unknown VLM spec '{}' (expected builtin or openai:<URL>, e.g. "
-      "openai:http://127.0.0.1:8080/v1)",
+      "unknown VLM spec '{}' (expected builtin, openai:<URL>, e.g. "
+      "openai:http://127.0.0.1:8080/v1, or replay:<RUN>/feedback.jsonl)",
       config.vlm);
 }
+
+bool backend_sees_frames(const std::string& vlm) { return vlm.starts_with("openai:"); }
 
 }  // namespace lagea::feedback

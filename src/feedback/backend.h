@@ -1,6 +1,7 @@
 // A feedback backend turns one finished episode into a reflection (or free text). Backends are
-// chosen by spec: "builtin" (the state critic) or "openai:<URL>" (an OpenAI-compatible chat
-// completions server). A failed reflection is "no feedback": never a default filled in.
+// chosen by spec: "builtin" (the state critic), "openai:<URL>" (an OpenAI-compatible chat
+// completions server) or "replay:<RUN>/feedback.jsonl" (a previous run's reflections). A failed
+// reflection is "no feedback": never a default filled in.
 #pragma once
 
 #include <cstdint>
@@ -52,6 +53,13 @@ std::unique_ptr<Backend> make_builtin_backend(const FeedbackConfig& config, uint
 // <url>/chat/completions).
 std::unique_ptr<Backend> make_openai_backend(const std::string& base_url,
                                              const FeedbackConfig& config);
+
+// "replay:<RUN>/feedback.jsonl": the reflections RUN logged, by episode id (its latency 0, its
+// source "replay of ..."); an episode the log lacks gets no feedback. Throws lagea::Error if the
+// file cannot be read or is not a feedback log.
+std::unique_ptr<Backend> make_replay_backend(const std::string& path);
+// Whether the backend of `vlm` looks at frames (a VLM server), so episodes must render them.
+bool backend_sees_frames(const std::string& vlm);
 
 // By config.vlm. Throws lagea::Error for an unknown spec or bad config (e.g. a missing API key
 // variable).

@@ -32,7 +32,9 @@ struct FeedbackConfig {
 
   template <typename V>
   void visit(V& v) {
-    v("vlm", vlm, "builtin (state critic) or openai:<base URL> (chat completions server)");
+    v("vlm", vlm,
+      "builtin (state critic), openai:<base URL> (chat completions server) or "
+      "replay:<RUN>/feedback.jsonl (a run's logged reflections; same task, variant and seed)");
     v("model", model, "model name sent to the server (the paper's VLM)");
     v.choice("mode", mode, {"structured", "freeform"},
              "structured JSON reflection, or free text (ablation Feedback Quality)");

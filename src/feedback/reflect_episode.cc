@@ -26,7 +26,7 @@ Delivery reflect_episode(const ReflectOptions& o) {
          did_you_mean(o.camera, cameras), fmt::join(cameras, ", "));
   }
   environment.reset(seed);
-  bool frames = o.feedback.vlm != "builtin";
+  bool frames = backend_sees_frames(o.feedback.vlm);
   EpisodeRecorder recorder(environment, o.feedback.num_frames);
   Rng policy_rng = Rng::derive(seed, 1);
   std::vector<float> action(environment.action_dim());

@@ -14,6 +14,7 @@
 #include <optional>
 #include <set>
 
+#include "core/error.h"
 #include "encoders/image_encoder.h"
 #include "experiments/feedback_channel.h"
 #include "experiments/frame_encoder.h"
@@ -532,6 +533,42 @@ TrainResult train_tiny(const std::string& method, const fs::path& dir, int64_t s
   o.resume = resume;
   o.out = nullptr;
   return train(std::move(o));
+}
+
+// A run fed the built-in critic's reflections again through replay:RUN/feedback.jsonl trains
+// exactly as the run that logged them; a log of another seed is refused naming both seeds.
+TEST(ReplayBackend, ReplayedReflectionsTrainAsTheOriginalOnes) {
+  auto run = [](const std::vector<std::string>& sets, const std::string& name) {
+    TrainOptions o;
+    o.config = tiny_config("lagea", sets);
+    o.config.train.steps = 3 * kHorizon;
+    o.run_dir = test_dir(name);
+    o.out = nullptr;
+    return RunDir{train(std::move(o)).run_dir};
+  };
+  RunDir original = run({}, "original");
+  std::string replay = "feedback.vlm=replay:" + original.feedback().string();
+  RunDir replayed = run({replay}, "replayed");
+  EXPECT_EQ(deterministic_columns(replayed.metrics()), deterministic_columns(original.metrics()));
+  EXPECT_EQ(deterministic_columns(replayed.eval()), deterministic_columns(original.eval()));
+  auto lines = read_jsonl(replayed.feedback());
+  ASSERT_EQ(lines.size(), 3u);
+  for (const auto& line : lines) {
+    EXPECT_TRUE(line["provenance"]["source"].get<std::string>().starts_with("replay of builtin"))
+        << line.dump();
+  }
+  RunConfig c = tiny_config("lagea");
+  int64_t seed = c.env.seed;
+  try {
+    configure(c, "", {fmt::format("env.seed={}", seed + 5), replay});
+    ADD_FAILURE() << "a replay of another seed was accepted";
+  } catch (const lagea::Error& e) {
+    EXPECT_NE(std::string(e.what()).find(fmt::format("seed {}; this run", seed)), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find(fmt::format("seed {} (a replay", seed + 5)),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // The same seed and config write the same checkpoint bytes: no padding, addresses (torch's
