@@ -1,8 +1,8 @@
 // A run's logs of numbers: metrics.csv (one row per episode: its return and success, the means of
-// SAC's and the method's statistics over its updates, the feedback counts, steps/s, the time per
-// env step of each stage), eval.csv (one row per evaluation), and the same rows as scalars in
-// this session's TensorBoard event file (tags by scalar_tags.h), which starts with the config as
-// text. A resumed run cuts the CSVs back to the checkpoint's sizes and the earlier event files to
+// SAC's and the method's statistics over its updates, the feedback counts at its end, steps/s, the
+// time per env step of each stage), eval.csv (one row per evaluation), and the same rows as scalars
+// in this session's TensorBoard event file (tags by scalar_tags.h), which starts with the config as
+// text. A resumed run cuts the CSVs back to the checkpoint's rows and the earlier event files to
 // the checkpoint's steps.
 #pragma once
 

@@ -37,7 +37,8 @@ class ReplayBackend final : public Backend {
  public:
   explicit ReplayBackend(const std::string& path) : path_(path) {
     std::ifstream in(path);
-    if (!in) fail("feedback.vlm 'replay:{}': cannot read it (expected a run's feedback.jsonl)", path);
+    if (!in)
+      fail("feedback.vlm 'replay:{}': cannot read it (expected a run's feedback.jsonl)", path);
     int n = 0;
     for (std::string line; std::getline(in, line);) {
       ++n;
