@@ -88,9 +88,12 @@ class FeedbackChannel {
     int64_t written = 0;    // episodes whose rows got a feedback embedding
   };
 
-  // The metrics.csv columns counts() fills, in Counts order.
+  // The metrics.csv columns counts() fills, in Counts order: each episode's row holds the counts
+  // as they stand when it ends (its own request and the deliveries it was due included).
   static const std::vector<std::string>& columns();
   void counts(std::span<double> out) const;
+  // The same counts named by their columns without "fb_", for summary.json.
+  std::vector<std::pair<std::string, int64_t>> named_totals() const;
   const Counts& totals() const { return counts_; }
 
   // Whether record() renders frames from the environment (a VLM backend) or reads only the
@@ -144,6 +147,7 @@ class FeedbackChannel {
   std::vector<env::StepInfo> episode_infos_;  // (T) privileged states, to rebuild on resume
   std::map<int64_t, Pending> pending_;        // episode id -> rows waiting for feedback
   std::unique_ptr<feedback::FeedbackLog> log_;
+  int64_t log_lines_ = 0;  // feedback.jsonl's lines, which a resume cuts it back to
   Counts counts_;
   bool warned_ = false;                             // the failure-rate warning was given
   std::unique_ptr<feedback::AsyncFeedback> async_;  // last member: its workers stop first

@@ -1,13 +1,14 @@
 // A run's logs of numbers: metrics.csv (one row per episode: its return and success, the means of
-// SAC's and the method's statistics over its updates, the feedback counts, steps/s, the time per
-// env step of each stage), eval.csv (one row per evaluation), and the same rows as scalars in
-// this session's TensorBoard event file (tags by scalar_tags.h), which starts with the config as
-// text. A resumed run cuts the CSVs back to the checkpoint's sizes and the earlier event files to
+// SAC's and the method's statistics over its updates, the feedback counts at its end, steps/s, the
+// time per env step of each stage), eval.csv (one row per evaluation), and the same rows as scalars
+// in this session's TensorBoard event file (tags by scalar_tags.h), which starts with the config as
+// text. A resumed run cuts the CSVs back to the checkpoint's rows and the earlier event files to
 // the checkpoint's steps.
 #pragma once
 
 #include <filesystem>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -20,17 +21,20 @@ namespace lagea::experiments {
 
 class RunLogs {
  public:
-  // `stat_columns`: the method's columns, then the feedback channel's; `config_toml`: the
-  // run's config.toml. New logs (earlier event files removed), or with `state`, the logs of a
-  // resumed run cut back to state.metrics_bytes / eval_bytes and its step.
+  // `stat_columns`: the method's columns (means over an episode's updates); `count_columns`:
+  // the feedback channel's (values at the episode's end, none without feedback);
+  // `config_toml`: the run's config.toml. New logs (earlier event files removed), or with
+  // `state`, the logs of a resumed run cut back to state.metrics_rows / eval_rows and its step.
   RunLogs(const RunDir& dir, const std::vector<std::string>& stat_columns,
-          const std::string& config_toml, const TrainerState* state = nullptr);
+          const std::vector<std::string>& count_columns, const std::string& config_toml,
+          const TrainerState* state = nullptr);
 
-  // The finished episode of `state`, which took `seconds` of wall time; `times` its
-  // StageClock::columns() values.
-  void episode(const TrainerState& state, double seconds, const std::vector<double>& times);
+  // The finished episode of `state`, which took `seconds` of wall time; `counts` its
+  // count_columns values, `times` its StageClock::columns() values.
+  void episode(const TrainerState& state, double seconds, std::span<const double> counts,
+               const std::vector<double>& times);
   void eval(int64_t step, const EvalResult& result, double wall_s);
-  // Current sizes, for a checkpoint.
+  // Current rows, for a checkpoint.
   void sizes(TrainerState& state) const;
 
  private:

@@ -14,6 +14,7 @@
 #include <optional>
 #include <set>
 
+#include "core/error.h"
 #include "encoders/image_encoder.h"
 #include "experiments/feedback_channel.h"
 #include "experiments/frame_encoder.h"
@@ -489,9 +490,34 @@ TEST_P(EveryMethod, TrainsThreeEpisodesWithFiniteLosses) {
   bool feedback = GetParam() == "lagea";
   EXPECT_EQ(run.feedback.size(), feedback ? 3u : 0u);  // drained at the closing checkpoint
   if (!feedback) return;
-  // episode 0's feedback entered its rows when episode 1 ended (delivery.lag 1)
-  EXPECT_EQ(run.column("fb_episodes_written").back(), 1);
+  // episodes 0 and 1's feedback entered their rows when episodes 1 and 2 ended (delivery.lag 1)
+  EXPECT_EQ(run.column("fb_episodes_written").back(), 2);
   for (double l : run.column("loss_bce")) EXPECT_TRUE(std::isfinite(l));  // heads train
+}
+
+// Episode N's metrics.csv row counts the reflections as they stand when N ends: its own request
+// and the deliveries due at its end (episode N - lag's), not the previous episode's counts;
+// summary.json has the totals of the last row.
+TEST(FeedbackCounts, EachRowCountsItsOwnEpisodeAndTheSummaryHasTheTotals) {
+  for (int lag : {0, 1}) {
+    SCOPED_TRACE(fmt::format("delivery.lag {}", lag));
+    LoopRun run =
+        run_loop({"counts", "lagea", {fmt::format("delivery.lag={}", lag)}}, 3 * kHorizon);
+    std::vector<double> submitted = run.column("fb_submitted");
+    std::vector<double> delivered = run.column("fb_delivered");
+    std::vector<double> written = run.column("fb_episodes_written");
+    ASSERT_EQ(submitted.size(), 3u);
+    for (int n = 0; n < 3; ++n) {
+      EXPECT_EQ(submitted[n], n + 1) << "episode " << n;
+      EXPECT_EQ(delivered[n], std::max(0, n + 1 - lag)) << "episode " << n;
+      EXPECT_EQ(written[n], delivered[n]) << "episode " << n;  // the critic never fails
+    }
+    auto summary = nlohmann::json::parse(read_file(RunDir{run.result.run_dir}.summary()));
+    const auto& totals = summary.at("feedback");
+    for (const auto& column : FeedbackChannel::columns()) {
+      EXPECT_EQ(totals.at(column.substr(3)).get<double>(), run.column(column).back()) << column;
+    }
+  }
 }
 
 // A tiny-config run of `method` in `dir` to `steps` (continuing it when `resume`).
@@ -507,6 +533,61 @@ TrainResult train_tiny(const std::string& method, const fs::path& dir, int64_t s
   o.resume = resume;
   o.out = nullptr;
   return train(std::move(o));
+}
+
+// A run fed the built-in critic's reflections again through replay:RUN/feedback.jsonl trains
+// exactly as the run that logged them; a log of another seed is refused naming both seeds.
+TEST(ReplayBackend, ReplayedReflectionsTrainAsTheOriginalOnes) {
+  auto run = [](const std::vector<std::string>& sets, const std::string& name) {
+    TrainOptions o;
+    o.config = tiny_config("lagea", sets);
+    o.config.train.steps = 3 * kHorizon;
+    o.run_dir = test_dir(name);
+    o.out = nullptr;
+    return RunDir{train(std::move(o)).run_dir};
+  };
+  RunDir original = run({}, "original");
+  std::string replay = "feedback.vlm=replay:" + original.feedback().string();
+  RunDir replayed = run({replay}, "replayed");
+  EXPECT_EQ(deterministic_columns(replayed.metrics()), deterministic_columns(original.metrics()));
+  EXPECT_EQ(deterministic_columns(replayed.eval()), deterministic_columns(original.eval()));
+  auto lines = read_jsonl(replayed.feedback());
+  ASSERT_EQ(lines.size(), 3u);
+  for (const auto& line : lines) {
+    EXPECT_TRUE(line["provenance"]["source"].get<std::string>().starts_with("replay of builtin"))
+        << line.dump();
+  }
+  RunConfig c = tiny_config("lagea");
+  int64_t seed = c.env.seed;
+  try {
+    configure(c, "", {fmt::format("env.seed={}", seed + 5), replay});
+    ADD_FAILURE() << "a replay of another seed was accepted";
+  } catch (const lagea::Error& e) {
+    EXPECT_NE(std::string(e.what()).find(fmt::format("seed {}; this run", seed)), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find(fmt::format("seed {} (a replay", seed + 5)),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// The same seed and config write the same checkpoint bytes: no padding, addresses (torch's
+// optimizer state keys), unfilled storage (a grown store's slice) or clock values in it.
+class CheckpointBytes : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CheckpointBytes, TwoRunsOfOneSeedWriteIdenticalCheckpoints) {
+  std::string checkpoint[2];
+  for (int run = 0; run < 2; ++run) {
+    TrainOptions o;
+    o.config = tiny_config(GetParam(), {fmt::format("eval.every={}", kHorizon)});
+    o.config.train.steps = 2 * kHorizon;
+    o.run_dir = test_dir(std::to_string(run));
+    o.out = nullptr;
+    checkpoint[run] = read_file(RunDir{train(std::move(o)).run_dir}.latest_checkpoint());
+  }
+  ASSERT_EQ(checkpoint[0].size(), checkpoint[1].size());
+  auto [a, b] = std::ranges::mismatch(checkpoint[0], checkpoint[1]);
+  EXPECT_TRUE(a == checkpoint[0].end()) << "first difference at byte " << a - checkpoint[0].begin();
 }
 
 // A SAC agent of a run's latest checkpoint ("agent." the main one, "plain." relay RL's), as one
@@ -575,6 +656,8 @@ std::string method_test_name(const ::testing::TestParamInfo<std::string>& info) 
   return n;
 }
 
+INSTANTIATE_TEST_SUITE_P(Methods, CheckpointBytes, ::testing::Values("sac", "lagea"),
+                         method_test_name);
 INSTANTIATE_TEST_SUITE_P(Methods, ResumeExactly, ::testing::Values("relay", "furl", "lagea"),
                          method_test_name);
 INSTANTIATE_TEST_SUITE_P(Methods, Overlapped, ::testing::Values("relay", "furl", "lagea"),
