@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 
 #include "core/error.h"
 #include "experiments/run_dir.h"
+#include "experiments/stop_signals.h"
 
 namespace lagea::experiments {
 
@@ -145,8 +147,30 @@ void FeedbackChannel::warn_if_failing() {
              c.failed + c.late, due, c.failed, c.late, c.repaired);
 }
 
-void FeedbackChannel::drain() {
-  async_->wait_idle(delivery_.drain_timeout_s);
+namespace {
+
+// Waits for `ready(slice_s)` up to `timeout_s` in short slices, cut short by a stop request
+// (Ctrl-C must not wait out a hung server; the stop's own wait is delivery.stop_drain_s).
+template <class Ready>
+bool wait_unless_stopped(double timeout_s, Ready ready) {
+  using Clock = std::chrono::steady_clock;
+  constexpr double kSlice_s = 0.2;
+  const auto end = Clock::now() + std::chrono::duration<double>(timeout_s);
+  for (;;) {
+    const double left = std::chrono::duration<double>(end - Clock::now()).count();
+    if (ready(std::clamp(left, 0.0, kSlice_s))) return true;
+    if (left <= kSlice_s || StopSignals::requested()) return false;
+  }
+}
+
+}  // namespace
+
+void FeedbackChannel::drain(double timeout_s, bool stopping) {
+  if (stopping) {
+    async_->wait_idle(timeout_s);
+  } else {
+    wait_unless_stopped(timeout_s, [&](double s) { return async_->wait_idle(s); });
+  }
   collect();
 }
 
@@ -173,8 +197,8 @@ void FeedbackChannel::apply_through(int64_t last, learn::ReplayBuffer& buffer) {
   while (!pending_.empty() && pending_.begin()->first <= last) {
     auto& [episode, p] = *pending_.begin();
     collect();
-    if (!p.arrived && delivery_.wait &&
-        async_->wait_for(static_cast<uint64_t>(episode), delivery_.drain_timeout_s)) {
+    const auto arrived = [&](double s) { return async_->wait_for(uint64_t(episode), s); };
+    if (!p.arrived && delivery_.wait && wait_unless_stopped(delivery_.drain_timeout_s, arrived)) {
       collect();
     }
     apply(episode, p, buffer);

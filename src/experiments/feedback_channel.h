@@ -29,6 +29,7 @@ struct DeliveryConfig {
   int lag = 1;
   bool wait = true;
   double drain_timeout_s = 120.0;
+  double stop_drain_s = 5.0;
   int vlm_frame_size = 256;
   double warn_failure_rate = 0.5;
 
@@ -44,6 +45,10 @@ struct DeliveryConfig {
       "and the loop goes on: bounded cost, numbers depend on the server's speed");
     v("drain_timeout_s", drain_timeout_s,
       "longest wait for a reflection, before a checkpoint or when its rows are due", at_least(0));
+    v("stop_drain_s", stop_drain_s,
+      "longest wait for reflections in flight when a stop signal ends the run; later ones are "
+      "abandoned (their episodes keep no feedback): Ctrl-C must not wait for a hung server",
+      at_least(0));
     v("vlm_frame_size", vlm_frame_size, "side of frames sent to a VLM backend (reference: 256)",
       within(8, 4096));
     v("warn_failure_rate", warn_failure_rate,
@@ -109,7 +114,9 @@ class FeedbackChannel {
                                  learn::ReplayBuffer& buffer);
   // Before a checkpoint: every submitted reflection arrives and is logged; none is applied early,
   // so a resumed run applies them at the same episode ends as one that never stopped.
-  void drain();
+  // Waits for the reflections in flight, at most `timeout_s`, and logs them; a stop request cuts
+  // the wait short unless `stopping` (the stop's own wait, delivery.stop_drain_s).
+  void drain(double timeout_s, bool stopping = false);
 
   void save(learn::ArchiveWriter& out) const;
   void restore(const learn::ArchiveReader& in);

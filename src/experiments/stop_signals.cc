@@ -1,10 +1,29 @@
 #include "experiments/stop_signals.h"
 
+#include <time.h>
+#include <unistd.h>
+
 namespace lagea::experiments {
 namespace {
 
 volatile std::sig_atomic_t g_stop = 0;
-void request_stop(int) { g_stop = 1; }
+timespec g_first = {};  // when the first stop signal came (written by the handler only)
+// A SIGINT/SIGTERM this long after the first one exits at once. Shorter gaps are one request: a
+// terminal's ^C reaches a sweep's children and the sweep forwards it to them too.
+constexpr double kSecondSignalGap_s = 1.0;
+
+void request_stop(int signal) {
+  timespec now = {};
+  ::clock_gettime(CLOCK_MONOTONIC, &now);  // async-signal-safe
+  if (g_stop == 0) {
+    g_first = now;
+    g_stop = 1;
+    return;
+  }
+  const double since =
+      double(now.tv_sec - g_first.tv_sec) + 1e-9 * double(now.tv_nsec - g_first.tv_nsec);
+  if (signal != SIGUSR1 && since >= kSecondSignalGap_s) ::_exit(128 + signal);
+}
 
 }  // namespace
 

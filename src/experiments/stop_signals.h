@@ -10,12 +10,14 @@
 namespace lagea::experiments {
 
 // While one exists, SIGINT, SIGTERM and SIGUSR1 only set the flag; the old handlers come back
-// after. Installed without SA_RESTART, so a blocking waitpid() returns EINTR and its caller can
-// act. The handler runs on an alternate stack of the constructing thread (the one kill(pid) reaches
-// first): library kernels on that thread may keep data below the stack pointer, beyond the ABI's
-// red zone, and a signal frame pushed there corrupted the heap in about 1 of 5 Ctrl-Cs during a
-// SAC update (seen: glibc "corrupted size vs. prev_size" in 5 of 24 tries; 0 of 24 with the
-// alternate stack).
+// after. A second SIGINT or SIGTERM a second or more after the first exits at once with status
+// 128 + signal (130 for Ctrl-C), without the checkpoint the first one was writing (the previous
+// one stays intact). Installed without SA_RESTART, so a blocking waitpid() returns EINTR and its
+// caller can act. The handler runs on an alternate stack of the constructing thread (the one
+// kill(pid) reaches first): library kernels on that thread may keep data below the stack pointer,
+// beyond the ABI's red zone, and a signal frame pushed there corrupted the heap in about 1 of 5
+// Ctrl-Cs during a SAC update (seen: glibc "corrupted size vs. prev_size" in 5 of 24 tries; 0 of 24
+// with the alternate stack).
 class StopSignals {
  public:
   StopSignals();  // clears the flag

@@ -145,7 +145,7 @@ class Trainer {
     multiply_adds = learn::gemm_multiply_adds() - multiply_adds;
     bool interrupted = stop.requested();
     // checkpoint first: the closing evaluation is a report, so a resumed run must not see it
-    checkpoint();
+    checkpoint(interrupted);
     if (!interrupted && state_.last_eval_step != state_.step) evaluate_now();
     progress_.finish();
     TrainResult result = state_.result(dir_.root, resumed_from_, interrupted, wall_s());
@@ -304,8 +304,10 @@ class Trainer {
   }
 
   // ------------------------------------------------------------------ checkpoints
-  void checkpoint() {
-    if (feedback_) feedback_->drain();
+  // `stopping`: a stop signal ends the run, so reflections in flight get delivery.stop_drain_s.
+  void checkpoint(bool stopping = false) {
+    const auto& d = config_.delivery;
+    if (feedback_) feedback_->drain(stopping ? d.stop_drain_s : d.drain_timeout_s, stopping);
     logs_->sizes(state_);
     double wall = wall_s();
     learn::ArchiveWriter out(dir_.latest_checkpoint().string());

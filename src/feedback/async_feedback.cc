@@ -42,6 +42,7 @@ AsyncFeedback::~AsyncFeedback() {
     queue_.clear();
   }
   changed_.notify_all();
+  backend_->cancel();  // a hung server must not hold the run's exit (issue 19)
   for (auto& w : workers_) w.join();
 }
 

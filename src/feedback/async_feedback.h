@@ -39,8 +39,8 @@ class AsyncFeedback {
 
   AsyncFeedback(std::shared_ptr<const Backend> backend, const FeedbackConfig& config,
                 Callback on_delivery = {});
-  // Discards queued episodes (counted as dropped), waits for in-flight calls (bounded by the
-  // HTTP timeouts) and joins the workers.
+  // Discards queued episodes (counted as dropped), abandons in-flight calls (Backend::cancel: they
+  // are delivered as failed) and joins the workers.
   ~AsyncFeedback();
   AsyncFeedback(const AsyncFeedback&) = delete;
   AsyncFeedback& operator=(const AsyncFeedback&) = delete;

@@ -35,6 +35,9 @@ class Backend {
   // Thread-safe. Server and model failures come back as a failed result, never as exceptions.
   virtual FeedbackResult reflect(const EpisodeRecord& record, const std::string& history_digest,
                                  uint64_t episode) const = 0;
+  // Abandons the calls in flight (they come back failed at once) and fails later ones: a stopping
+  // run does not wait for a hung server. Backends without calls have nothing to abandon.
+  virtual void cancel() const {}
   // A line per model call and its outcome (`lagea reflect` prints them: a slow server is not
   // silence); set before the first reflect(). Backends without calls say nothing.
   void set_attempt_log(AttemptLog log) { attempt_log_ = std::move(log); }

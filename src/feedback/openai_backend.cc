@@ -132,6 +132,8 @@ class OpenAiBackend final : public Backend {
     return out;
   }
 
+  void cancel() const override { client_.cancel(); }
+
  private:
   json base_request(const Prompt& prompt, const SchemaLimits& limits, bool freeform) const {
     json request = {{"model", config_.model},

@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdlib>
+#include <mutex>
+#include <set>
 #include <thread>
 
 #include "core/error.h"
@@ -71,14 +74,40 @@ const char* to_string(HttpFailure failure) {
       return "status";
     case HttpFailure::too_large:
       return "too_large";
+    case HttpFailure::cancelled:
+      return "cancelled";
     case HttpFailure::bad_json:
       return "bad_json";
   }
   return "?";
 }
 
+struct HttpJsonClient::Cancel {
+  std::mutex mutex;
+  std::condition_variable woken;
+  bool cancelled = false;
+  std::set<httplib::Client*> in_flight;
+
+  // Registers `client` for the call's lifetime; false if cancelled already.
+  bool enter(httplib::Client* client) {
+    std::lock_guard lock(mutex);
+    if (cancelled) return false;
+    in_flight.insert(client);
+    return true;
+  }
+  void leave(httplib::Client* client) {
+    std::lock_guard lock(mutex);
+    in_flight.erase(client);
+  }
+  // Sleeps `seconds` unless cancelled first; true if cancelled.
+  bool sleep(double seconds) {
+    std::unique_lock lock(mutex);
+    return woken.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return cancelled; });
+  }
+};
+
 HttpJsonClient::HttpJsonClient(const std::string& base_url, HttpConfig config)
-    : base_url_(base_url), config_(std::move(config)) {
+    : base_url_(base_url), config_(std::move(config)), cancel_(std::make_shared<Cancel>()) {
   validate(config_);
   auto scheme_end = base_url.find("://");
   std::string scheme = scheme_end == std::string::npos ? "" : base_url.substr(0, scheme_end);
@@ -182,12 +211,24 @@ HttpResponse HttpJsonClient::post_text(const std::string& path, std::string body
   if (!auth_header_.empty()) req.set_header("Authorization", auth_header_);
 
   HttpResponse out;
+  const auto cancelled = [&] {
+    out.failure = HttpFailure::cancelled;
+    out.error = "cancelled: the run is stopping";
+  };
   double wait = config_.backoff_initial_s;
   for (out.attempts = 1;; ++out.attempts) {
+    if (!cancel_->enter(&client)) {
+      cancelled();
+      break;
+    }
     AttemptResult r = attempt(client, req, config_.max_response_bytes, api_key_, out);
+    cancel_->leave(&client);
     if (out.ok() || !r.retry || out.attempts >= config_.max_attempts) break;
     double pause = std::min(r.retry_after >= 0 ? r.retry_after : wait, config_.backoff_max_s);
-    std::this_thread::sleep_for(std::chrono::duration<double>(pause));
+    if (cancel_->sleep(pause)) {
+      cancelled();
+      break;
+    }
     wait = std::min(wait * config_.backoff_multiplier, config_.backoff_max_s);
   }
   if (!out.ok()) {
@@ -196,6 +237,13 @@ HttpResponse HttpJsonClient::post_text(const std::string& path, std::string body
   }
   out.latency_s = seconds_since(start);
   return out;
+}
+
+void HttpJsonClient::cancel() const {
+  std::lock_guard lock(cancel_->mutex);
+  cancel_->cancelled = true;
+  for (httplib::Client* client : cancel_->in_flight) client->stop();
+  cancel_->woken.notify_all();
 }
 
 std::string HttpJsonClient::redacted(std::string text) const {

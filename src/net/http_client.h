@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -46,6 +47,7 @@ enum class HttpFailure {
   status,      // non-2xx status (4xx other than 429 is not retried)
   too_large,   // body over max_response_bytes (not retried)
   bad_json,    // 2xx but the body is not JSON (not retried)
+  cancelled,   // cancel() abandoned it (not retried)
 };
 const char* to_string(HttpFailure failure);
 
@@ -79,6 +81,11 @@ class HttpJsonClient {
   // it may be printed or stored. Error texts in HttpResponse are redacted already.
   std::string redacted(std::string text) const;
 
+  // Abandons every request in flight (their sockets are shut down, they fail as `cancelled` at
+  // once, backoff waits included) and fails every later one: a stopping run must not wait for a
+  // hung server. Thread-safe; shared by copies of this client.
+  void cancel() const;
+
   const std::string& base_url() const { return base_url_; }
   const HttpConfig& config() const { return config_; }
 
@@ -91,6 +98,8 @@ class HttpJsonClient {
   HttpConfig config_;
   std::string auth_header_;  // "Bearer <key>" or empty; only ever put on the wire
   std::string api_key_;      // redacted from server text
+  struct Cancel;             // the flag and the requests in flight
+  std::shared_ptr<Cancel> cancel_;
 };
 
 }  // namespace lagea::net

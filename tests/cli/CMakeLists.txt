@@ -18,6 +18,12 @@ add_test(NAME cli.FetchTasksRunThroughEveryCommand
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/fetch_cli_test.sh $<TARGET_FILE:lagea>
                  ${CMAKE_BINARY_DIR}/test-tmp/fetch_cli_test)
 
+# A VLM server that never answers: one Ctrl-C ends the run in delivery.stop_drain_s (exit 3), a
+# second one a second later at once (exit 130).
+add_test(NAME cli.HungVlmServerDoesNotHoldCtrlC
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/hung_vlm_test.sh $<TARGET_FILE:lagea>
+                 ${CMAKE_BINARY_DIR}/test-tmp/hung_vlm_test)
+
 # A mistyped subcommand is one line, exit 2, with the nearest name (not CLI11's exit code 109).
 add_test(NAME cli.MistypedSubcommandSuggestsTheNearest
          COMMAND sh -c "$<TARGET_FILE:lagea> trian 2>\"$0\"; rc=$?; cat \"$0\"; test $rc -eq 2 && test $(wc -l < \"$0\") -eq 1 && grep -q \"did you mean 'train'\" \"$0\""

@@ -145,7 +145,7 @@ class Driver {
     }
     if (channel_) {
       channel_->end_episode(rows, frames_.episode(), buffer_);
-      channel_->drain();
+      channel_->drain(DeliveryConfig{}.drain_timeout_s);
     } else {
       method_.method().on_episode_end(frames_.episode());
     }

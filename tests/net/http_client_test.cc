@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdlib>
+#include <thread>
 
 #include "core/error.h"
 #include "net/test_server.h"
@@ -177,6 +179,49 @@ TEST(HttpJsonClient, RejectsMalformedUrlsAndConfig) {
   HttpConfig c = fast_config();
   c.max_attempts = 0;
   EXPECT_THROW(HttpJsonClient("http://127.0.0.1:1", c), Error);
+}
+
+}  // namespace
+}  // namespace lagea::net
+
+namespace lagea::net {
+namespace {
+
+// cancel() abandons a request a hung server holds (the reply would come in 3 s, the read timeout
+// is 30 s), fails later requests without sending them, and is shared by the client's copies.
+TEST(HttpJsonClient, CancelAbandonsARequestInFlightAndLaterOnes) {
+  auto server = TestServer::sequence({{.delay_s = 3}});
+  HttpConfig c = fast_config();
+  c.read_timeout_s = 30;
+  const HttpJsonClient client(server->url(), c);
+  HttpResponse r;
+  std::thread call([&] { r = client.post_json("/slow", {}); });
+  while (server->request_count() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const HttpJsonClient copy = client;
+  copy.cancel();
+  call.join();
+  EXPECT_EQ(r.failure, HttpFailure::cancelled) << r.error;  // not the 3 s reply
+  EXPECT_LT(r.latency_s, 3.0);
+  HttpResponse later = client.post_json("/slow", {});
+  EXPECT_EQ(later.failure, HttpFailure::cancelled);
+  EXPECT_EQ(server->request_count(), 1);
+}
+
+// A backoff wait (20 s after a 500) ends at cancel() too.
+TEST(HttpJsonClient, CancelEndsABackoffWait) {
+  auto server = TestServer::sequence({{.status = 500, .body = "boom"}});
+  HttpConfig c = fast_config();
+  c.backoff_initial_s = 20;
+  c.backoff_max_s = 20;
+  const HttpJsonClient client(server->url(), c);
+  HttpResponse r;
+  std::thread call([&] { r = client.post_json("/busy", {}); });
+  while (server->request_count() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  client.cancel();
+  call.join();
+  EXPECT_EQ(r.failure, HttpFailure::cancelled) << r.error;
+  EXPECT_EQ(r.attempts, 1);
+  EXPECT_LT(r.latency_s, 20.0);
 }
 
 }  // namespace
