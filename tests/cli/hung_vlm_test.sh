@@ -39,26 +39,25 @@ start_run() {
   echo "no metrics row in 120 s"; cat "$run.log"; exit 1
 }
 
+# Sends SIGINT, waits for the run to end and checks its status ($1) and how long it took after
+# the signal (at most $2 seconds).
+interrupt() {
+  begin=$(date +%s)
+  kill -INT "$pid"
+  wait "$pid"
+  rc=$?
+  took=$(($(date +%s) - begin))
+  echo "Ctrl-C: status $rc after $took s"
+  [ "$rc" -eq "$1" ] || { cat "$run.log"; exit 1; }
+  [ "$took" -le "$2" ] || { echo "waited for the hung server"; exit 1; }
+}
+
 start_run once
-begin=$(date +%s)
-kill -INT "$pid"
-wait "$pid"
-rc=$?
-took=$(($(date +%s) - begin))
-echo "one Ctrl-C: status $rc after $took s"
-[ "$rc" -eq 3 ] || { cat "$run.log"; exit 1; }
-[ "$took" -le 60 ] || { echo "waited for the hung server"; exit 1; }
+interrupt 3 60
 [ -f "$run/checkpoints/latest.ckpt" ] || { echo "no checkpoint"; exit 1; }
 
 start_run twice --set delivery.stop_drain_s=100
 kill -INT "$pid"
 sleep 1.5
-begin=$(date +%s)
-kill -INT "$pid"
-wait "$pid"
-rc=$?
-took=$(($(date +%s) - begin))
-echo "second Ctrl-C: status $rc after $took s"
-[ "$rc" -eq 130 ] || { cat "$run.log"; exit 1; }
-[ "$took" -le 10 ] || exit 1
+interrupt 130 10
 echo "hung vlm: ok"
