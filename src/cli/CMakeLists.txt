@@ -6,8 +6,16 @@ target_sources(lagea_cli_lib PRIVATE train_command.cc eval_command.cc plot_comma
 target_link_libraries(lagea_cli_lib PUBLIC lagea_experiments)
 target_link_libraries(lagea_cli_lib PUBLIC lagea_render lagea_env CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_link_libraries(lagea_cli_lib PUBLIC lagea_encoders)
-target_sources(lagea_cli_lib PRIVATE reflect_command.cc sweep_command.cc)
+target_sources(lagea_cli_lib PRIVATE reflect_command.cc sweep_command.cc report_command.cc)
 target_link_libraries(lagea_cli_lib PUBLIC lagea_feedback)
-add_executable(lagea main.cc)
+# the commit the binary is built from, for each run's where.jsonl: refreshed at every build,
+# linked into the lagea binary only (test binaries keep where_ran.cc's weak "unknown")
+set(LAGEA_BUILD_COMMIT_CC ${CMAKE_CURRENT_BINARY_DIR}/build_commit.cc)
+add_custom_target(lagea_build_commit
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                          -DOUT=${LAGEA_BUILD_COMMIT_CC} -P ${CMAKE_CURRENT_SOURCE_DIR}/build_commit.cmake
+                  BYPRODUCTS ${LAGEA_BUILD_COMMIT_CC})
+add_executable(lagea main.cc ${LAGEA_BUILD_COMMIT_CC})
+add_dependencies(lagea lagea_build_commit)
 target_link_libraries(lagea PRIVATE lagea_cli_lib)
 set_target_properties(lagea PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -33,5 +33,6 @@ Command plot_command();
 Command episode_card_command();
 Command reflect_command();
 Command sweep_command();
+Command report_command();
 
 }  // namespace lagea::cli

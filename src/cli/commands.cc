@@ -18,6 +18,7 @@ const std::vector<Command>& commands() {
       episode_card_command(),
       reflect_command(),
       sweep_command(),
+      report_command(),
   };
   // clang-format on
   return table;

@@ -2,6 +2,7 @@
 
 #include "cli/command.h"
 #include "core/error.h"
+#include "experiments/report.h"
 #include "experiments/run_dir.h"
 #include "experiments/slurm.h"
 #include "experiments/sweep.h"
@@ -84,13 +85,24 @@ SweepPlan saved_plan(const fs::path& dir, const char* flag) {
   return *plan;
 }
 
-nlohmann::json write_report(const SweepPlan& p, bool stopped) {
-  auto outcomes = experiments::collect_sweep(p);
-  auto md = experiments::sweep_markdown(p, outcomes);
+// results.md and results.csv, then the full report in <out>/report, which a missing gnuplot
+// only skips (with a note): the tables never depend on it.
+nlohmann::json write_results(const SweepPlan& p, bool stopped) {
+  experiments::Benchmark bench = experiments::load_sweep(p);
+  std::vector<experiments::SweepOutcome> outcomes;
+  for (const auto& r : bench.runs) outcomes.push_back(r.outcome);
+  auto md = experiments::results_markdown(bench);
   experiments::write_file_atomic(p.out / "results.md", md);
   experiments::write_file_atomic(p.out / "results.csv", experiments::sweep_csv(outcomes));
   fmt::print("\n{}\nwrote {} and {}\n", md, (p.out / "results.md").string(),
              (p.out / "results.csv").string());
+  try {
+    auto files = experiments::write_report(bench, {}, p.out / "report");
+    fmt::print("wrote {} and {}\n", files.markdown.string(), files.html.string());
+  } catch (const Error& e) {
+    fmt::print(stderr, "lagea: note: report not written ({}); `lagea report {}` writes it\n",
+               e.what(), p.out.string());
+  }
   // "interrupted": main exits with 3, as `lagea train` does when stopped
   return {{"out", p.out.string()}, {"runs", outcomes.size()}, {"interrupted", stopped}};
 }
@@ -133,13 +145,13 @@ nlohmann::json run(SweepFlags& f) {
   }
   if (f.report_only && experiments::load_plan(p.out)) {
     // the plan the directory was made with, not the flags
-    return write_report(saved_plan(p.out, "--report-only"), false);
+    return write_results(saved_plan(p.out, "--report-only"), false);
   }
   if (!*f.steps) fail("sweep: --steps is required (env steps per run)");
-  if (f.report_only) return write_report(p, false);
+  if (f.report_only) return write_results(p, false);
   if (f.launcher == "slurm") return submit_to_slurm(p, f.slurm, f.dry_run);
   if (f.dry_run) fail("--dry-run is for --launcher slurm");
-  return write_report(p, experiments::run_sweep(p));
+  return write_results(p, experiments::run_sweep(p));
 }
 
 }  // namespace
@@ -147,7 +159,7 @@ nlohmann::json run(SweepFlags& f) {
 Command sweep_command() {
   return {"sweep",
           "learning benchmark: train methods x tasks x seeds (here or as a Slurm job array) and "
-          "write results.md and results.csv",
+          "write results.md, results.csv and the report (report/)",
           [](CLI::App& sub) {
             auto flags = std::make_shared<SweepFlags>();
             add_plan_options(sub, *flags);

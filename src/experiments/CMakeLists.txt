@@ -6,6 +6,10 @@ add_library(lagea_experiments agents.cc evaluate.cc feedback_channel.cc frame_en
 # what a run shows its watchers: TensorBoard event files, gnuplot figures, episode cards
 target_sources(lagea_experiments PRIVATE episode_card.cc episode_traces.cc event_file.cc
                gnuplot.cc scalar_tags.cc tfrecord.cc)
+# the learning benchmark's report: statistics, tables, figures, Markdown and HTML
+target_sources(lagea_experiments PRIVATE report.cc report_aggregates.cc report_convergence.cc
+               report_document.cc report_figures.cc report_runs.cc report_scores.cc
+               report_stats.cc)
 protobuf_generate_cpp(TENSORBOARD_SRCS TENSORBOARD_HDRS tensorboard.proto)
 target_sources(lagea_experiments PRIVATE ${TENSORBOARD_SRCS})
 target_include_directories(lagea_experiments PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

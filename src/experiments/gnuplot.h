@@ -3,6 +3,7 @@
 // this way without a Python runtime in the loop, and the figures stay scriptable.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -27,6 +28,10 @@ class TempFile {
  private:
   std::filesystem::path path_;
 };
+
+// The colours of lagea's figures, one per curve in turn (matplotlib's first eight).
+inline constexpr std::array<const char*, 8> kGnuplotColors = {
+    "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"};
 
 // `text` as a single-quoted gnuplot string (no escapes are read inside one but ''); newlines
 // become spaces.

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -76,8 +75,6 @@ const std::vector<Panel>& panels() {
 }
 
 constexpr int kBins = 100;  // points per curve: smooths per-episode noise of long runs
-constexpr std::array<const char*, 5> kColors = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728",
-                                                "#9467bd"};
 
 struct RunData {
   CsvTable metrics, eval;
@@ -207,7 +204,7 @@ std::string panel_commands(const PlottedPanel& p, bool band, double max_step) {
   std::vector<std::string> items;
   for (size_t i = 0; i < p.curves.size(); ++i) {
     const auto& [name, s] = p.curves[i];
-    std::string color = gnuplot_quote(kColors[i % kColors.size()]);
+    std::string color = gnuplot_quote(kGnuplotColors[i % kGnuplotColors.size()]);
     std::string axes = s->right_axis ? "x1y2" : "x1y1";
     if (band) {
       items.push_back(

@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
-#include <cmath>
 #include <csignal>
 #include <cstring>
 #include <map>
@@ -106,24 +105,6 @@ std::string label(const SweepRun& r) {
   return fmt::format("{} {} seed {}", r.task, r.method, r.seed);
 }
 
-struct Stats {
-  double mean = 0, std = 0;
-};
-Stats mean_std(const std::vector<double>& x) {
-  Stats s;
-  if (x.empty()) return s;
-  for (double v : x) s.mean += v / x.size();
-  for (double v : x) s.std += (v - s.mean) * (v - s.mean) / x.size();
-  s.std = std::sqrt(s.std);
-  return s;
-}
-
-std::string cell(const std::vector<double>& successes) {
-  if (successes.empty()) return "–";
-  Stats s = mean_std(successes);
-  return fmt::format("{:.1f} ({:.1f})", 100 * s.mean, 100 * s.std);
-}
-
 }  // namespace
 
 std::vector<SweepRun> sweep_runs(const SweepPlan& plan) {
@@ -202,22 +183,23 @@ bool run_sweep(const SweepPlan& plan, std::FILE* log) {
   return stop.requested();
 }
 
+SweepOutcome read_outcome(const SweepRun& r) {
+  SweepOutcome o{r};
+  o.finished = run_finished(r);
+  if (!o.finished) return o;
+  auto s = read_summary(r.dir);
+  o.success = s.value("eval_success", 0.0);
+  o.success_any = s.value("eval_success_any", 0.0);
+  o.best_success = s.value("best_eval_success", 0.0);
+  o.wall_s = s.value("wall_s", 0.0);
+  o.steps = s.value("steps", int64_t{0});
+  o.first_solved_step = s.value("first_solved_step", int64_t{-1});
+  return o;
+}
+
 std::vector<SweepOutcome> collect_sweep(const SweepPlan& plan) {
   std::vector<SweepOutcome> out;
-  for (auto& r : sweep_runs(plan)) {
-    SweepOutcome o{r};
-    auto s = read_summary(r.dir);
-    o.finished = run_finished(r);
-    if (o.finished) {
-      o.success = s.value("eval_success", 0.0);
-      o.success_any = s.value("eval_success_any", 0.0);
-      o.best_success = s.value("best_eval_success", 0.0);
-      o.wall_s = s.value("wall_s", 0.0);
-      o.steps = s.value("steps", int64_t{0});
-      o.first_solved_step = s.value("first_solved_step", int64_t{-1});
-    }
-    out.push_back(o);
-  }
+  for (auto& r : sweep_runs(plan)) out.push_back(read_outcome(r));
   return out;
 }
 
@@ -231,44 +213,6 @@ std::string sweep_csv(const std::vector<SweepOutcome>& outcomes) {
                        o.first_solved_step, o.wall_s);
   }
   return csv;
-}
-
-std::string sweep_markdown(const SweepPlan& plan, const std::vector<SweepOutcome>& outcomes) {
-  // success[task][method] over seeds; average[method][seed] over tasks
-  std::map<std::string, std::map<std::string, std::vector<double>>> success;
-  std::map<std::string, std::map<int64_t, std::vector<double>>> per_seed;
-  double wall = 0;
-  size_t finished_runs = 0;
-  for (const auto& o : outcomes) {
-    if (!o.finished) continue;
-    success[o.run.task][o.run.method].push_back(o.success);
-    per_seed[o.run.method][o.run.seed].push_back(o.success);
-    wall += o.wall_s;
-    ++finished_runs;
-  }
-  std::string md = fmt::format(
-      "Final evaluation success (%) after {} env steps, {} goal, mean (std) over seeds {}.\n\n"
-      "| Task | {} |\n|---|",
-      plan.steps, plan.variant, fmt::join(plan.seeds, ", "), fmt::join(plan.methods, " | "));
-  for (size_t i = 0; i < plan.methods.size(); ++i) md += "---|";
-  md += "\n";
-  for (const auto& task : plan.tasks) {
-    md += "| " + task;
-    for (const auto& m : plan.methods) md += " | " + cell(success[task][m]);
-    md += " |\n";
-  }
-  md += "| Average";
-  for (const auto& m : plan.methods) {
-    // the average over tasks per seed, then mean (std) of those over seeds, as the paper
-    std::vector<double> averages;
-    for (const auto& [seed, values] : per_seed[m]) {
-      if (values.size() == plan.tasks.size()) averages.push_back(mean_std(values).mean);
-    }
-    md += " | " + cell(averages);
-  }
-  md += fmt::format(" |\n\n{} of {} runs finished; summed training wall-clock {:.1f} h.\n",
-                    finished_runs, outcomes.size(), wall / 3600);
-  return md;
 }
 
 }  // namespace lagea::experiments

@@ -1,6 +1,6 @@
 // The learning benchmark: methods x tasks x seeds, each a `lagea train` child process (one
 // libtorch thread each, `jobs` at a time: on 2 cores two single-thread runs beat one two-thread
-// run, platform.md), then a results table in the paper's format (Markdown + CSV).
+// run, platform.md), then its results: results.csv here, results.md and the report (report.h).
 // A sweep directory is resumable: finished runs are kept, interrupted ones resumed. On a cluster
 // the same runs are a Slurm job array instead (slurm.h); the plan is saved in the directory
 // (sweep_plan_file.h).
@@ -60,11 +60,11 @@ struct SweepOutcome {
 // rerunning continues. Throws lagea::Error for an invalid plan.
 bool run_sweep(const SweepPlan& plan, std::FILE* log = stdout);
 
+// The run's outcome from its summary.json (only `run` and finished=false when not finished).
+SweepOutcome read_outcome(const SweepRun& run);
 std::vector<SweepOutcome> collect_sweep(const SweepPlan& plan);
 
-// results.csv: one row per run. results.md: tasks x methods, success % as mean (std) over seeds
-// (population std, as the paper), an Average row, and the summed training wall-clock.
+// results.csv: one row per run. (results.md and the full report come from report.h.)
 std::string sweep_csv(const std::vector<SweepOutcome>& outcomes);
-std::string sweep_markdown(const SweepPlan& plan, const std::vector<SweepOutcome>& outcomes);
 
 }  // namespace lagea::experiments

@@ -2,6 +2,7 @@
 
 #include <fmt/chrono.h>
 #include <fmt/format.h>
+#include <sched.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -23,10 +24,29 @@ std::string host_name() {
 
 }  // namespace
 
+// weak: the lagea binary's generated definition replaces it
+__attribute__((weak)) const char* build_commit() { return "unknown"; }
+
+std::string cpu_description() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string model = "unknown CPU";
+  for (std::string line; std::getline(in, line);) {
+    if (line.starts_with("model name")) {
+      model = line.substr(line.find(':') + 2);
+      break;
+    }
+  }
+  cpu_set_t allowed;
+  int cores = sched_getaffinity(0, sizeof(allowed), &allowed) == 0 ? CPU_COUNT(&allowed) : 0;
+  return fmt::format("{}, {} cores", model, cores);
+}
+
 std::string where_ran_line(int64_t from_step) {
   nlohmann::json j = {
       {"utc", fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", fmt::gmtime(std::time(nullptr)))},
       {"host", host_name()},
+      {"cpu", cpu_description()},
+      {"commit", build_commit()},
       {"from_step", from_step}};
   for (const char* name :
        {"SLURM_JOB_ID", "SLURM_ARRAY_JOB_ID", "SLURM_ARRAY_TASK_ID", "SLURM_RESTART_COUNT"}) {

@@ -1,6 +1,7 @@
 // Where each session of a run trained: one JSON line per start or resume in the run directory's
-// where.jsonl (host, Slurm job and array ids, restart count). It is kept out of eval.csv and
-// summary.json so that those stay equal between a preempted, requeued run and an uninterrupted one.
+// where.jsonl (host, CPU, build commit, Slurm job and array ids, restart count). It is kept out of
+// eval.csv and summary.json so that those stay equal between a preempted, requeued run and an
+// uninterrupted one.
 #pragma once
 
 #include <cstdint>
@@ -10,8 +11,18 @@
 
 namespace lagea::experiments {
 
-// The line for this process: UTC time, host, the step it starts from, and the SLURM_JOB_ID,
-// SLURM_ARRAY_JOB_ID, SLURM_ARRAY_TASK_ID and SLURM_RESTART_COUNT it was given (when set).
+// The commit the running binary was built from (`git describe --always --dirty`): the lagea
+// binary links a generated definition (src/cli/build_commit.cmake), other binaries get
+// "unknown".
+const char* build_commit();
+
+// The CPU this process runs on: /proc/cpuinfo's model name and the cores its affinity allows
+// (a Slurm allocation's, under Slurm).
+std::string cpu_description();
+
+// The line for this process: UTC time, host, CPU, build commit, the step it starts from, and the
+// SLURM_JOB_ID, SLURM_ARRAY_JOB_ID, SLURM_ARRAY_TASK_ID and SLURM_RESTART_COUNT it was given (when
+// set).
 std::string where_ran_line(int64_t from_step);
 
 // Appends where_ran_line(from_step) to dir.where().

@@ -75,3 +75,12 @@ add_test(NAME cli.KilledRunsResumeToTheUninterruptedResult
                  --set shaping.ranking.store_capacity=2000 --set shaping.ranking.sample=32)
 set_tests_properties(cli.KilledRunsResumeToTheUninterruptedResult
                      PROPERTIES ENVIRONMENT LAGEA=$<TARGET_FILE:lagea> TIMEOUT 180)
+
+# `lagea report` on a real tiny sweep (sac and lagea on reach, two seeds of 600 steps): the
+# sweep's results.md is the report's table part; every section, the provenance and the
+# self-contained HTML page are checked.
+add_test(NAME cli.ReportOfATinySweepHasEverySectionAndEmbedsItsFigures
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/report_test.sh $<TARGET_FILE:lagea>
+                 ${CMAKE_BINARY_DIR}/test-tmp/report_test)
+set_tests_properties(cli.ReportOfATinySweepHasEverySectionAndEmbedsItsFigures
+                     PROPERTIES TIMEOUT 300)

@@ -194,7 +194,7 @@ TEST(Slurm, StatusReadsEachRunsStateFromItsDirectory) {
   EXPECT_EQ(counts["pending"], 4);
 }
 
-TEST(Slurm, WhereRanNamesTheHostAndTheSlurmIds) {
+TEST(Slurm, WhereRanNamesTheHostCpuBuildAndTheSlurmIds) {
   ::setenv("SLURM_ARRAY_JOB_ID", "12", 1);
   ::setenv("SLURM_RESTART_COUNT", "1", 1);
   auto j = nlohmann::json::parse(where_ran_line(300));
@@ -204,6 +204,8 @@ TEST(Slurm, WhereRanNamesTheHostAndTheSlurmIds) {
   EXPECT_EQ(j["SLURM_RESTART_COUNT"], "1");
   EXPECT_EQ(j["from_step"], 300);
   EXPECT_FALSE(j["host"].get<std::string>().empty());
+  EXPECT_NE(j["cpu"].get<std::string>().find(" cores"), std::string::npos) << j;
+  EXPECT_EQ(j["commit"], "unknown");  // only the lagea binary links the generated commit
   EXPECT_FALSE(j.contains("SLURM_JOB_ID") && std::getenv("SLURM_JOB_ID") == nullptr);
 }
 

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "core/error.h"
+#include "experiments/report.h"
 #include "experiments/run_dir.h"
 #include "sweep_fixtures.h"
 
@@ -33,7 +34,7 @@ TEST(Sweep, TableIsMeanAndPopulationStdOverSeeds) {
   }
   write_summary(p.out / "door-open__lagea__2", 1, /*interrupted=*/true);
   auto outcomes = collect_sweep(p);
-  std::string md = sweep_markdown(p, outcomes);
+  std::string md = results_markdown(load_sweep(p));  // final-step table first, then any-step
   EXPECT_NE(md.find("| Task | sac | lagea |"), std::string::npos) << md;
   EXPECT_NE(md.find("| reach | 50.0 (50.0) | 100.0 (0.0) |"), std::string::npos) << md;
   EXPECT_NE(md.find("| door-open | 0.0 (0.0) | 100.0 (0.0) |"), std::string::npos) << md;
@@ -128,7 +129,7 @@ TEST(Sweep, AFailedRunIsNotCountedAsFinished) {
   p.tasks = {"reach"}, p.seeds = {1};  // p.program is /bin/false
   EXPECT_FALSE(run_sweep(p, stderr));  // failed, not stopped
   for (const auto& o : collect_sweep(p)) EXPECT_FALSE(o.finished);
-  EXPECT_NE(sweep_markdown(p, collect_sweep(p)).find("| reach | – | – |"), std::string::npos);
+  EXPECT_NE(results_markdown(load_sweep(p)).find("| reach | – | – |"), std::string::npos);
 }
 
 TEST(Sweep, RefusesABadPlan) {

@@ -1,0 +1,135 @@
+#include "experiments/report.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "experiments/report_aggregates.h"
+#include "experiments/report_convergence.h"
+#include "experiments/report_document.h"
+#include "experiments/report_figures.h"
+#include "experiments/run_dir.h"
+
+namespace lagea::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Thresholds 0, step, ..., 1: the profile figure's (fine, so the steps of few runs show).
+std::vector<double> grid(double step) {
+  std::vector<double> out;
+  for (int i = 0; i * step <= 1 + 1e-9; ++i) out.push_back(i * step);
+  return out;
+}
+
+void append(std::vector<Block>& to, std::vector<Block> blocks) {
+  to.insert(to.end(), std::make_move_iterator(blocks.begin()),
+            std::make_move_iterator(blocks.end()));
+}
+
+std::vector<Block> provenance_section(const Benchmark& b) {
+  return {Heading{2, "What produced the numbers"},
+          Paragraph{"Per method, from each run's config.toml, summary.json and where.jsonl. "
+                    "\"env steps\" is each run's training budget; \"build\" the commit each "
+                    "session ran (`git describe`, `-dirty` for uncommitted changes)."},
+          provenance_table(b), Paragraph{"Machines: " + machines(b) + "."}};
+}
+
+std::vector<Block> aggregate_section(const Benchmark& b, const ReportOptions& o, Rng& rng,
+                                     const fs::path& figures) {
+  std::vector<Block> blocks = {
+      Heading{2, "IQM and mean over all task × seed runs"},
+      Paragraph{fmt::format(
+          "Each method's last-evaluation success pooled over tasks and seeds. IQM = the mean of "
+          "the middle 50 % of the pooled scores (25 % trimmed each side, the values at the cuts "
+          "weighted by the fraction inside). CIs: {:.0f} % percentile intervals of {} stratified "
+          "bootstrap resamples (each task's seeds drawn with replacement), Rng seed {}.",
+          100 * o.bootstrap.confidence, o.bootstrap.reps, o.seed)}};
+  std::vector<MethodAggregate> per_protocol[2];
+  for (Protocol p : kProtocols) {
+    auto& a = per_protocol[p == Protocol::any_step];
+    a = method_aggregates(b, p, o.bootstrap, rng);
+    blocks.push_back(Paragraph{protocol_label(p) + ", %:"});
+    blocks.push_back(aggregate_table(a));
+  }
+  fs::path png = figures / "aggregates.png";
+  draw_aggregates(per_protocol[0], per_protocol[1], png);
+  blocks.push_back(Figure{png, "IQM and mean success with 95 % CIs, both protocols."});
+  return blocks;
+}
+
+std::vector<Block> improvement_section(const Benchmark& b, const ReportOptions& o, Rng& rng,
+                                       const fs::path& figures) {
+  auto pi = improvements(b, Protocol::final_step, o.bootstrap, rng);
+  fs::path png = figures / "improvement.png";
+  draw_improvements(pi, b.methods, png);
+  return {Heading{2, "Probability of improvement"},
+          Paragraph{"P(X > Y) = the mean over tasks of the Mann-Whitney U statistic of X's seeds "
+                    "against Y's over m n (a tie counts 1/2): the chance that a run of X on a "
+                    "random task beats a run of Y. Final-step success; CIs by the stratified "
+                    "bootstrap of both methods' runs."},
+          improvement_table(b, pi), Figure{png, "P(X > Y) with 95 % CIs; 0.5 is no difference."}};
+}
+
+std::vector<Block> profile_section(const Benchmark& b, const ReportOptions& o, Rng& rng,
+                                   const fs::path& figures) {
+  fs::path png = figures / "profiles.png";
+  draw_profiles(profiles(b, Protocol::final_step, grid(0.02), o.bootstrap, rng), png);
+  return {Heading{2, "Performance profiles"},
+          Paragraph{"The fraction of task × seed runs whose final-step success is above each "
+                    "threshold τ (score > τ, as rliable), with its stratified-bootstrap CI."},
+          profile_table(profiles(b, Protocol::final_step, {0, 0.25, 0.5, 0.75}, o.bootstrap, rng)),
+          Figure{png, "Performance profiles with 95 % CI bands."}};
+}
+
+std::vector<Block> curves_section(const Benchmark& b, const ReportOptions& o, Rng& rng,
+                                  const fs::path& figures) {
+  fs::path png = figures / "learning_curves.png";
+  draw_learning_curves(b.tasks, b.methods,
+                       learning_curves(b, Protocol::final_step, o.bootstrap, rng), png);
+  return {Heading{2, "Learning curves"},
+          Paragraph{"Per task and method: final-step evaluation success (eval.csv) at each "
+                    "evaluation step, the mean over the seeds evaluated there with the "
+                    "percentile bootstrap CI of that mean (seeds drawn with replacement)."},
+          Figure{png, "Learning curves per task, mean and 95 % CI band over seeds."}};
+}
+
+std::vector<Block> convergence_section(const Benchmark& b, const ReportOptions& o) {
+  auto runs = convergence(b, o.convergence);
+  return {Heading{2, "Steps and wall-clock to convergence"},
+          Paragraph{convergence_definition(b, o.convergence)}, convergence_summary(b, runs),
+          convergence_table(runs)};
+}
+
+Document report_document(const Benchmark& b, const ReportOptions& o, const fs::path& figures) {
+  Rng rng(o.seed);
+  Document doc;
+  doc.blocks = {Heading{1, fmt::format("lagea report: {} × {} × seeds {}",
+                                       fmt::join(b.methods, ", "), fmt::join(b.tasks, ", "),
+                                       fmt::join(b.seeds, ", "))}};
+  append(doc.blocks, provenance_section(b));
+  doc.blocks.push_back(Heading{2, "Success per task"});
+  append(doc.blocks, results_blocks(b));
+  append(doc.blocks, aggregate_section(b, o, rng, figures));
+  append(doc.blocks, improvement_section(b, o, rng, figures));
+  append(doc.blocks, profile_section(b, o, rng, figures));
+  append(doc.blocks, curves_section(b, o, rng, figures));
+  append(doc.blocks, convergence_section(b, o));
+  return doc;
+}
+
+}  // namespace
+
+ReportFiles write_report(const Benchmark& b, const ReportOptions& options, const fs::path& out) {
+  fs::create_directories(out / "figures");
+  Document doc = report_document(b, options, out / "figures");
+  ReportFiles files{out / "report.md", out / "report.html"};
+  write_file_atomic(files.markdown, to_markdown(doc, out));
+  write_file_atomic(files.html, to_html(doc));
+  return files;
+}
+
+std::string results_markdown(const Benchmark& b) {
+  return to_markdown(Document{results_blocks(b)}, ".");
+}
+
+}  // namespace lagea::experiments

@@ -1,0 +1,131 @@
+#include "experiments/report_convergence.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "shaping/methods.h"
+
+namespace lagea::experiments {
+namespace {
+
+std::string joined_or(const std::vector<std::string>& values, const char* none) {
+  return values.empty() ? none : fmt::format("{}", fmt::join(values, ", "));
+}
+
+// What gave a run its feedback, in words that say whether a VLM was involved.
+std::string feedback_source(const RunProvenance& p) {
+  if (p.feedback == "builtin") {
+    return "built-in critic: reads simulator state (oracle feedback, not a VLM)";
+  }
+  if (p.feedback.starts_with("openai:")) {
+    return fmt::format("VLM {} at {}", p.vlm_model, p.feedback.substr(7));
+  }
+  if (p.feedback.starts_with("replay:")) {
+    return "reflections replayed from " + p.feedback.substr(7);
+  }
+  return p.feedback;
+}
+
+struct MethodInputsText {
+  std::vector<std::string> feedback, image, text, steps, commits;
+};
+
+MethodInputsText inputs_of(const Benchmark& b, const std::string& method) {
+  MethodInputsText t;
+  const shaping::MethodInputs in = shaping::find_method(method).inputs;
+  for (const auto& r : b.runs) {
+    if (r.outcome.run.method != method) continue;
+    const RunProvenance& p = r.provenance;
+    if (r.outcome.finished) add_distinct(t.steps, std::to_string(r.outcome.steps));
+    for (const auto& c : p.commits) add_distinct(t.commits, c);
+    if (!p.has_config) continue;
+    add_distinct(t.feedback, in.feedback ? feedback_source(p) : "none (the method takes none)");
+    add_distinct(t.image, in.frames ? p.image_encoder : "none (no frames)");
+    add_distinct(t.text, in.frames || in.feedback ? p.text_encoder : "none");
+  }
+  return t;
+}
+
+}  // namespace
+
+std::vector<RunConvergence> convergence(const Benchmark& b, const ConvergenceRule& rule) {
+  std::vector<RunConvergence> out;
+  for (const auto& r : b.runs) {
+    RunConvergence c{&r, converged_at(r.evals.success, rule), 0, 0};
+    if (c.eval >= 0) c.step = r.evals.step[c.eval], c.wall_s = r.evals.wall_s[c.eval];
+    out.push_back(c);
+  }
+  return out;
+}
+
+std::string convergence_definition(const Benchmark& b, const ConvergenceRule& rule) {
+  return fmt::format(
+      "A run converged at the first evaluation from which its final-step success stays at or "
+      "above {:.2f} for {} evaluations in a row (a run with fewer evaluations left has not "
+      "converged); its env steps and wall-clock are that evaluation's (eval.csv `step` and "
+      "`wall_s`, the training's wall-clock including earlier sessions of a resumed run). "
+      "Measured on: {}.",
+      rule.threshold, rule.evaluations, machines(b));
+}
+
+Table convergence_summary(const Benchmark& b, const std::vector<RunConvergence>& runs) {
+  Table t{{"Task", "Method", "converged", "env steps (mean)", "wall-clock min (mean)"}, {}};
+  for (const auto& task : b.tasks) {
+    for (const auto& method : b.methods) {
+      int evaluated = 0, converged = 0;
+      double steps = 0, wall = 0;
+      for (const auto& c : runs) {
+        const SweepRun& r = c.run->outcome.run;
+        if (r.task != task || r.method != method || c.run->evals.step.empty()) continue;
+        ++evaluated;
+        if (c.eval >= 0) ++converged, steps += c.step, wall += c.wall_s;
+      }
+      if (!evaluated) continue;
+      bool any = converged > 0;
+      t.rows.push_back({task, method, fmt::format("{} of {}", converged, evaluated),
+                        any ? fmt::format("{:.0f}", steps / converged) : "–",
+                        any ? fmt::format("{:.1f}", wall / converged / 60) : "–"});
+    }
+  }
+  return t;
+}
+
+Table convergence_table(const std::vector<RunConvergence>& runs) {
+  Table t{{"Task", "Method", "Seed", "evaluations", "converged at env step", "wall-clock min"},
+          {}};
+  for (const auto& c : runs) {
+    const SweepRun& r = c.run->outcome.run;
+    bool ok = c.eval >= 0;
+    t.rows.push_back({r.task, r.method, std::to_string(r.seed),
+                      std::to_string(c.run->evals.step.size()),
+                      ok ? fmt::format("{:.0f}", c.step) : "not converged",
+                      ok ? fmt::format("{:.1f}", c.wall_s / 60) : "–"});
+  }
+  return t;
+}
+
+Table provenance_table(const Benchmark& b) {
+  Table t{{"Method", "feedback source", "image encoder", "text encoder", "env steps", "build"},
+          {}};
+  for (const auto& m : b.methods) {
+    MethodInputsText in = inputs_of(b, m);
+    t.rows.push_back({m, joined_or(in.feedback, "unknown (no config.toml)"),
+                      joined_or(in.image, "unknown"), joined_or(in.text, "unknown"),
+                      joined_or(in.steps, "– (none finished)"),
+                      joined_or(in.commits, "not recorded")});
+  }
+  return t;
+}
+
+std::string machines(const Benchmark& b) {
+  std::vector<std::string> seen;
+  for (const auto& r : b.runs) {
+    const RunProvenance& p = r.provenance;
+    for (const auto& host : p.hosts) {
+      add_distinct(seen, p.cpus.empty() ? host : fmt::format("{} ({})", host, fmt::join(p.cpus, "; ")));
+    }
+  }
+  return joined_or(seen, "unknown (the runs recorded no where.jsonl)");
+}
+
+}  // namespace lagea::experiments

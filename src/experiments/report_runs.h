@@ -1,0 +1,56 @@
+// The runs a report is about, read back from their directories: each run's outcome
+// (summary.json), its evaluations (eval.csv), and what produced it (config.toml: feedback source
+// and encoders; where.jsonl: the machines and the build each session ran).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "experiments/sweep.h"
+
+namespace lagea::experiments {
+
+// What produced a run's numbers.
+struct RunProvenance {
+  std::string feedback;       // "builtin", "openai:URL", "replay:FILE" (config feedback.vlm)
+  std::string vlm_model;      // feedback.model (what an openai: server is asked for)
+  std::string image_encoder;  // image_encoder.spec
+  std::string text_encoder;   // text_encoder.spec
+  std::vector<std::string> hosts, cpus, commits;  // one per distinct session value, in order
+  bool has_config = false;                        // config.toml was there to read
+};
+
+// A run's evaluations, one entry per eval.csv row (none when it has no eval.csv).
+struct EvalCurve {
+  std::vector<double> step, success, success_any, wall_s;
+};
+
+struct ReportRun {
+  SweepOutcome outcome;  // task, method, seed, finished and the final numbers
+  EvalCurve evals;
+  RunProvenance provenance;
+};
+
+// A learning benchmark: methods and tasks in the order the tables show them, and its runs
+// (finished or not).
+struct Benchmark {
+  std::vector<std::string> methods, tasks;
+  std::vector<int64_t> seeds;  // sorted
+  std::string variant;         // "fixed", "random", or both joined when runs differ
+  int64_t steps = 0;           // env steps per run (the largest, when runs differ)
+  std::vector<ReportRun> runs;
+};
+
+// Every run of the sweep's plan, in its order.
+Benchmark load_sweep(const SweepPlan& plan);
+// Each directory is a sweep directory (sweep.json: its plan's runs), a run directory
+// (summary.json) or a directory of run directories; methods and tasks in the order first met.
+// Throws lagea::Error for a directory holding no run.
+Benchmark load_benchmark(const std::vector<std::filesystem::path>& dirs);
+
+// Appends `v` to `values` unless it is empty or there already (provenance lists keep order).
+void add_distinct(std::vector<std::string>& values, const std::string& v);
+
+}  // namespace lagea::experiments

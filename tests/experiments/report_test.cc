@@ -1,0 +1,142 @@
+#include "experiments/report.h"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "experiments/run_dir.h"
+#include "sweep_fixtures.h"
+
+namespace lagea::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A finished run directory as `lagea train` leaves it: summary.json, eval.csv (evaluations
+// every 100 steps, 0.6 s of wall-clock a step), config.toml and where.jsonl.
+void write_run(const fs::path& root, const std::string& task, const std::string& method,
+               int seed, const std::vector<double>& success) {
+  fs::path dir = root / fmt::format("{}__{}__{}", task, method, seed);
+  fs::create_directories(dir);
+  RunDir run{dir};
+  nlohmann::json summary = {{"task", task},
+                            {"method", method},
+                            {"seed", seed},
+                            {"variant", "fixed"},
+                            {"steps", 500},
+                            {"interrupted", false},
+                            {"wall_s", 300.0},
+                            {"eval_success", success.back()},
+                            {"eval_success_any", 1.0}};
+  std::ofstream(run.summary()) << summary.dump();
+  std::ofstream eval(run.eval());
+  eval << "step,episodes,success,success_any,return,wall_s\n";
+  for (size_t i = 0; i < success.size(); ++i) {
+    int step = 100 * (i + 1);
+    eval << step << ",1," << success[i] << ",1,0," << 0.6 * step << "\n";
+  }
+  std::ofstream(run.config()) << "[feedback]\nvlm = \"builtin\"\n";
+  std::ofstream(run.where()) << R"({"host": "testhost", "cpu": "Test CPU x2", "commit": "abc1234"})"
+                             << "\n";
+}
+
+// reach: sac fails, lagea converges (eval 2 and 3); push: each method solves one seed
+fs::path fixture_runs() {
+  fs::path root = fresh_dir("lagea_report_runs");
+  write_run(root, "reach", "sac", 1, {0, 0, 0, 0, 0});
+  write_run(root, "reach", "sac", 2, {0, 0, 0, 0, 0});
+  write_run(root, "reach", "lagea", 1, {0, 1, 1, 1, 1});
+  write_run(root, "reach", "lagea", 2, {0, 0, 1, 1, 1});
+  write_run(root, "push", "sac", 1, {0, 0, 0, 0, 1});
+  write_run(root, "push", "sac", 2, {0, 0, 0, 0, 0});
+  write_run(root, "push", "lagea", 1, {0, 1, 0, 1, 0});
+  write_run(root, "push", "lagea", 2, {0, 0, 0, 1, 1});
+  return root;
+}
+
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST(Report, FindsRunsAndTabulatesThemInThePapersLayout) {
+  Benchmark b = load_benchmark({fixture_runs()});
+  ASSERT_EQ(b.runs.size(), 8u);
+  EXPECT_EQ(b.methods, (std::vector<std::string>{"lagea", "sac"}));  // directory order
+  EXPECT_EQ(b.tasks, (std::vector<std::string>{"push", "reach"}));
+  EXPECT_EQ(b.seeds, (std::vector<int64_t>{1, 2}));
+  EXPECT_EQ(b.steps, 500);
+  std::string md = results_markdown(b);
+  EXPECT_TRUE(has(md, "| Task | lagea | sac |\n|---|---|---|\n"
+                      "| push | 50.0 (50.0) | 50.0 (50.0) |\n"
+                      "| reach | 100.0 (0.0) | 0.0 (0.0) |\n"
+                      "| Average | 75.0 (25.0) | 25.0 (25.0) |\n"))
+      << md;
+  EXPECT_TRUE(has(md, "Final-step success (the paper's and FuRL's protocol) (%)")) << md;
+  EXPECT_TRUE(has(md, "| Average | 100.0 (0.0) | 100.0 (0.0) |")) << md;  // any-step
+  EXPECT_TRUE(has(md, "8 of 8 runs finished; summed training wall-clock 0.7 h.")) << md;
+}
+
+TEST(Report, WritesStatisticsConvergenceAndProvenance) {
+  Benchmark b = load_benchmark({fixture_runs()});
+  fs::path out = fresh_dir("lagea_report_out");
+  ReportFiles files = write_report(b, ReportOptions{}, out);
+  std::string md = read_file(files.markdown);
+  // pooled final-step scores: lagea {0, 1, 1, 1} (IQM 100, mean 75), sac {1, 0, 0, 0}
+  EXPECT_TRUE(has(md, "| lagea | 4 | 100.0 [")) << md;
+  EXPECT_TRUE(has(md, "| sac | 4 | 0.0 [")) << md;
+  EXPECT_TRUE(has(md, "] | 75.0 [")) << md;
+  // P(lagea > sac): push 2/4 pairs, reach 4/4 -> 0.75
+  EXPECT_TRUE(has(md, "| lagea | – | 0.75 [")) << md;
+  EXPECT_TRUE(has(md, "| sac | 0.25 [")) << md;
+  // profile at tau 0: lagea 3 of 4 runs above it
+  EXPECT_TRUE(has(md, "| lagea | 0.75 [")) << md;
+  // convergence: success >= 0.8 for 3 evaluations in a row
+  EXPECT_TRUE(has(md, "| reach | lagea | 1 | 5 | 200 | 2.0 |")) << md;
+  EXPECT_TRUE(has(md, "| reach | lagea | 2 | 5 | 300 | 3.0 |")) << md;
+  EXPECT_TRUE(has(md, "| push | lagea | 1 | 5 | not converged | – |")) << md;
+  EXPECT_TRUE(has(md, "| reach | lagea | 2 of 2 | 250 | 2.5 |")) << md;
+  EXPECT_TRUE(has(md, "| push | sac | 0 of 2 | – | – |")) << md;
+  EXPECT_TRUE(has(md, "Measured on: testhost (Test CPU x2).")) << md;
+  // what produced the numbers
+  EXPECT_TRUE(has(md, "| lagea | built-in critic: reads simulator state (oracle feedback, not a "
+                      "VLM) | pixels | hash | 500 | abc1234 |"))
+      << md;
+  EXPECT_TRUE(has(md, "| sac | none (the method takes none) | none (no frames) | none | 500 |"))
+      << md;
+  for (const char* figure : {"aggregates", "improvement", "profiles", "learning_curves"}) {
+    fs::path png = out / "figures" / (std::string(figure) + ".png");
+    EXPECT_TRUE(fs::file_size(png) > 1000) << png;
+    EXPECT_TRUE(has(md, fmt::format("](figures/{}.png)", figure))) << md;
+  }
+  // the page stands alone: every figure inside it, nothing fetched
+  std::string html = read_file(files.html);
+  size_t images = 0;
+  for (size_t at = html.find("data:image/png;base64,"); at != std::string::npos;
+       at = html.find("data:image/png;base64,", at + 1)) {
+    ++images;
+  }
+  EXPECT_EQ(images, 4u);
+  EXPECT_FALSE(has(html, "src=\"figures/"));
+  EXPECT_FALSE(has(html, "src=\"http"));
+  EXPECT_FALSE(has(html, "<link"));
+  EXPECT_TRUE(has(html, "<td>built-in critic: reads simulator state (oracle feedback, not a "
+                        "VLM)</td>"));
+}
+
+TEST(Report, IsTheSameForTheSameSeed) {
+  Benchmark b = load_benchmark({fixture_runs()});
+  fs::path out = fresh_dir("lagea_report_same");
+  std::string first = read_file(write_report(b, {}, out / "a").markdown);
+  std::string second = read_file(write_report(b, {}, out / "b").markdown);
+  EXPECT_EQ(first, second);
+}
+
+TEST(Report, RefusesADirectoryWithoutRuns) {
+  fs::path empty = fresh_dir("lagea_report_empty");
+  EXPECT_TRUE(has(error_of([&] { load_benchmark({empty}); }), "holds no run"));
+}
+
+}  // namespace
+}  // namespace lagea::experiments
