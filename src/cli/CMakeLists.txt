@@ -6,8 +6,12 @@ target_sources(lagea_cli_lib PRIVATE train_command.cc eval_command.cc plot_comma
 target_link_libraries(lagea_cli_lib PUBLIC lagea_experiments)
 target_link_libraries(lagea_cli_lib PUBLIC lagea_render lagea_env CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_link_libraries(lagea_cli_lib PUBLIC lagea_encoders)
-target_sources(lagea_cli_lib PRIVATE reflect_command.cc sweep_command.cc report_command.cc)
+target_sources(lagea_cli_lib PRIVATE reflect_command.cc sweep_command.cc sweep_launch.cc
+               report_command.cc experiment_command.cc)
 target_link_libraries(lagea_cli_lib PUBLIC lagea_feedback)
+# where `lagea experiment` finds the named experiments' spec files by default
+target_compile_definitions(lagea_cli_lib PRIVATE
+                           LAGEA_EXPERIMENTS_DIR="${CMAKE_SOURCE_DIR}/experiments")
 # the commit the binary is built from, for each run's where.jsonl: refreshed at every build,
 # linked into the lagea binary only (test binaries keep where_ran.cc's weak "unknown")
 set(LAGEA_BUILD_COMMIT_CC ${CMAKE_CURRENT_BINARY_DIR}/build_commit.cc)

@@ -34,5 +34,6 @@ Command episode_card_command();
 Command reflect_command();
 Command sweep_command();
 Command report_command();
+Command experiment_command();
 
 }  // namespace lagea::cli

@@ -19,6 +19,7 @@ const std::vector<Command>& commands() {
       reflect_command(),
       sweep_command(),
       report_command(),
+      experiment_command(),
   };
   // clang-format on
   return table;

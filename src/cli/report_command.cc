@@ -18,8 +18,7 @@ void add_options(CLI::App& sub, ReportFlags& f) {
   sub.add_option("dirs", f.dirs,
                  "sweep directories (sweep.json), run directories, or directories of runs")
       ->required();
-  sub.add_option("--out", f.out, "report directory: report.md, report.html, figures/")
-      ->required();
+  sub.add_option("--out", f.out, "report directory: report.md, report.html, figures/")->required();
   sub.add_option("--bootstrap-reps", o.bootstrap.reps, "stratified bootstrap resamples per CI")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -1,10 +1,8 @@
 #include <fmt/format.h>
 
 #include "cli/command.h"
+#include "cli/sweep_launch.h"
 #include "core/error.h"
-#include "experiments/report.h"
-#include "experiments/run_dir.h"
-#include "experiments/slurm.h"
 #include "experiments/sweep.h"
 #include "experiments/sweep_plan_file.h"
 #include "experiments/sweep_status.h"
@@ -15,14 +13,12 @@ namespace lagea::cli {
 namespace {
 
 namespace fs = std::filesystem;
-using experiments::SlurmOptions;
 using experiments::SweepPlan;
 
 struct SweepFlags {
   SweepPlan plan;
-  SlurmOptions slurm;
-  std::string launcher = "local";
-  bool report_only = false, dry_run = false;
+  LaunchFlags launch;
+  bool report_only = false;
   std::string status_dir, array_task_dir;
   CLI::Option* steps = nullptr;
 };
@@ -52,26 +48,7 @@ void add_plan_options(CLI::App& sub, SweepFlags& f) {
   sub.add_flag("--report-only", f.report_only, "train nothing: tabulate the runs already finished");
 }
 
-void add_slurm_options(CLI::App& sub, SweepFlags& f) {
-  SlurmOptions& s = f.slurm;
-  sub.add_option("--launcher", f.launcher,
-                 "local: child processes here; slurm: one sbatch job array, a task per run")
-      ->check(CLI::IsMember({"local", "slurm"}))
-      ->capture_default_str();
-  sub.add_flag("--dry-run", f.dry_run, "slurm: print the sbatch script, submit nothing");
-  sub.add_option("--cpus-per-task", s.cpus_per_task, "slurm: CPUs per run")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  sub.add_option("--time", s.time, "slurm: time limit per run, e.g. 12:00:00");
-  sub.add_option("--mem", s.mem, "slurm: memory per run, e.g. 8G");
-  sub.add_option("--partition", s.partition, "slurm: partition");
-  sub.add_option("--account", s.account, "slurm: account to charge");
-  sub.add_option("--sbatch", s.sbatch_lines,
-                 "slurm: another #SBATCH option, e.g. --sbatch=--qos=long (repeatable)");
-  sub.add_option("--warn-before", s.warn_s,
-                 "slurm: seconds before the time limit to checkpoint and requeue (SIGUSR1)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+void add_sweep_only_options(CLI::App& sub, SweepFlags& f) {
   sub.add_option("--status", f.status_dir,
                  "print where each run of the sweep in DIR stands (and its Slurm job), train "
                  "nothing");
@@ -83,50 +60,6 @@ SweepPlan saved_plan(const fs::path& dir, const char* flag) {
   auto plan = experiments::load_plan(dir);
   if (!plan) fail("{}: '{}' holds no sweep plan (sweep.json)", flag, dir.string());
   return *plan;
-}
-
-// results.md and results.csv, then the full report in <out>/report, which a missing gnuplot
-// only skips (with a note): the tables never depend on it.
-nlohmann::json write_results(const SweepPlan& p, bool stopped) {
-  experiments::Benchmark bench = experiments::load_sweep(p);
-  std::vector<experiments::SweepOutcome> outcomes;
-  for (const auto& r : bench.runs) outcomes.push_back(r.outcome);
-  auto md = experiments::results_markdown(bench);
-  experiments::write_file_atomic(p.out / "results.md", md);
-  experiments::write_file_atomic(p.out / "results.csv", experiments::sweep_csv(outcomes));
-  fmt::print("\n{}\nwrote {} and {}\n", md, (p.out / "results.md").string(),
-             (p.out / "results.csv").string());
-  try {
-    auto files = experiments::write_report(bench, {}, p.out / "report");
-    fmt::print("wrote {} and {}\n", files.markdown.string(), files.html.string());
-  } catch (const Error& e) {
-    fmt::print(stderr, "lagea: note: report not written ({}); `lagea report {}` writes it\n",
-               e.what(), p.out.string());
-  }
-  // "interrupted": main exits with 3, as `lagea train` does when stopped
-  return {{"out", p.out.string()}, {"runs", outcomes.size()}, {"interrupted", stopped}};
-}
-
-nlohmann::json submit_to_slurm(SweepPlan p, const SlurmOptions& slurm, bool dry_run) {
-  p.out = fs::absolute(p.out);  // the array tasks may start in another directory
-  if (dry_run) {
-    experiments::check_sweep_plan(p);
-    experiments::check_saved_plan(p);
-    fmt::print("{}", experiments::slurm_script(p, slurm, experiments::unfinished_runs(p)));
-    return {};
-  }
-  std::string job = experiments::submit_sweep(p, slurm);
-  if (job.empty()) {
-    fmt::print("every run of sweep {} is finished: nothing to submit (--report-only tabulates)\n",
-               p.out.string());
-    return {{"out", p.out.string()}, {"job_id", nullptr}};
-  }
-  fmt::print(
-      "submitted job array {} for sweep {} (script {})\n"
-      "follow it: lagea sweep --status {}\n"
-      "then tabulate: lagea sweep --report-only --out {}\n",
-      job, p.out.string(), (p.out / "sweep.sbatch").string(), p.out.string(), p.out.string());
-  return {{"out", p.out.string()}, {"job_id", job}};
 }
 
 nlohmann::json run(SweepFlags& f) {
@@ -145,13 +78,13 @@ nlohmann::json run(SweepFlags& f) {
   }
   if (f.report_only && experiments::load_plan(p.out)) {
     // the plan the directory was made with, not the flags
-    return write_results(saved_plan(p.out, "--report-only"), false);
+    return write_results_and_report(saved_plan(p.out, "--report-only"), false);
   }
   if (!*f.steps) fail("sweep: --steps is required (env steps per run)");
-  if (f.report_only) return write_results(p, false);
-  if (f.launcher == "slurm") return submit_to_slurm(p, f.slurm, f.dry_run);
-  if (f.dry_run) fail("--dry-run is for --launcher slurm");
-  return write_results(p, experiments::run_sweep(p));
+  if (f.report_only) return write_results_and_report(p, false);
+  if (f.launch.launcher == "slurm") return submit_to_slurm(p, f.launch);
+  if (f.launch.dry_run) fail("--dry-run is for --launcher slurm");
+  return write_results_and_report(p, experiments::run_sweep(p));
 }
 
 }  // namespace
@@ -163,7 +96,8 @@ Command sweep_command() {
           [](CLI::App& sub) {
             auto flags = std::make_shared<SweepFlags>();
             add_plan_options(sub, *flags);
-            add_slurm_options(sub, *flags);
+            add_launch_options(sub, flags->launch);
+            add_sweep_only_options(sub, *flags);
             return [flags]() -> nlohmann::json { return run(*flags); };
           }};
 }

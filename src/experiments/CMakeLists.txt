@@ -9,10 +9,10 @@ target_sources(lagea_experiments PRIVATE episode_card.cc episode_traces.cc event
 # the learning benchmark's report: statistics, tables, figures, Markdown and HTML
 target_sources(lagea_experiments PRIVATE report.cc report_aggregates.cc report_convergence.cc
                report_document.cc report_figures.cc report_runs.cc report_scores.cc
-               report_stats.cc)
+               report_stats.cc experiment_spec.cc)
 protobuf_generate_cpp(TENSORBOARD_SRCS TENSORBOARD_HDRS tensorboard.proto)
 target_sources(lagea_experiments PRIVATE ${TENSORBOARD_SRCS})
 target_include_directories(lagea_experiments PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(lagea_experiments PUBLIC lagea_learn lagea_env lagea_shaping lagea_encoders
                       lagea_feedback lagea_net nlohmann_json::nlohmann_json
-                      PRIVATE ${TORCH_LIBRARIES} protobuf::libprotobuf)
+                      PRIVATE ${TORCH_LIBRARIES} protobuf::libprotobuf PkgConfig::TOMLPP)

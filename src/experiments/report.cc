@@ -27,11 +27,14 @@ void append(std::vector<Block>& to, std::vector<Block> blocks) {
 }
 
 std::vector<Block> provenance_section(const Benchmark& b) {
-  return {Heading{2, "What produced the numbers"},
-          Paragraph{"Per method, from each run's config.toml, summary.json and where.jsonl. "
-                    "\"env steps\" is each run's training budget; \"build\" the commit each "
-                    "session ran (`git describe`, `-dirty` for uncommitted changes)."},
-          provenance_table(b), Paragraph{"Machines: " + machines(b) + "."}};
+  return {
+      Heading{2, "What produced the numbers"},
+      Paragraph{
+          "Per method, from each run's config.toml, summary.json and where.jsonl. "
+          "\"env steps\" is each run's training budget; \"build\" the commit each "
+          "session ran (`git describe`, `-dirty` for uncommitted changes); \"--set overrides\" the "
+          "sweep's config changes from the defaults (config.toml has every value)."},
+      provenance_table(b), Paragraph{"Machines: " + machines(b) + "."}};
 }
 
 std::vector<Block> aggregate_section(const Benchmark& b, const ReportOptions& o, Rng& rng,
@@ -103,9 +106,9 @@ std::vector<Block> convergence_section(const Benchmark& b, const ReportOptions& 
 Document report_document(const Benchmark& b, const ReportOptions& o, const fs::path& figures) {
   Rng rng(o.seed);
   Document doc;
-  doc.blocks = {Heading{1, fmt::format("lagea report: {} × {} × seeds {}",
-                                       fmt::join(b.methods, ", "), fmt::join(b.tasks, ", "),
-                                       fmt::join(b.seeds, ", "))}};
+  doc.blocks = {
+      Heading{1, fmt::format("lagea report: {} × {} × seeds {}", fmt::join(b.methods, ", "),
+                             fmt::join(b.tasks, ", "), fmt::join(b.seeds, ", "))}};
   append(doc.blocks, provenance_section(b));
   doc.blocks.push_back(Heading{2, "Success per task"});
   append(doc.blocks, results_blocks(b));

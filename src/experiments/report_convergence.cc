@@ -27,17 +27,21 @@ std::string feedback_source(const RunProvenance& p) {
 }
 
 struct MethodInputsText {
-  std::vector<std::string> feedback, image, text, steps, commits;
+  std::vector<std::string> feedback, image, text, steps, commits, sets;
 };
 
+// The inputs of the runs shown as `method` (a method, or an experiment arm's label).
 MethodInputsText inputs_of(const Benchmark& b, const std::string& method) {
   MethodInputsText t;
-  const shaping::MethodInputs in = shaping::find_method(method).inputs;
   for (const auto& r : b.runs) {
     if (r.outcome.run.method != method) continue;
     const RunProvenance& p = r.provenance;
+    const shaping::MethodInputs in = shaping::find_method(p.method).inputs;
     if (r.outcome.finished) add_distinct(t.steps, std::to_string(r.outcome.steps));
     for (const auto& c : p.commits) add_distinct(t.commits, c);
+    add_distinct(t.sets, !p.sets           ? "see its config.toml (not a sweep's run)"
+                         : p.sets->empty() ? "none"
+                                           : fmt::format("{}", fmt::join(*p.sets, " ")));
     if (!p.has_config) continue;
     add_distinct(t.feedback, in.feedback ? feedback_source(p) : "none (the method takes none)");
     add_distinct(t.image, in.frames ? p.image_encoder : "none (no frames)");
@@ -91,8 +95,7 @@ Table convergence_summary(const Benchmark& b, const std::vector<RunConvergence>&
 }
 
 Table convergence_table(const std::vector<RunConvergence>& runs) {
-  Table t{{"Task", "Method", "Seed", "evaluations", "converged at env step", "wall-clock min"},
-          {}};
+  Table t{{"Task", "Method", "Seed", "evaluations", "converged at env step", "wall-clock min"}, {}};
   for (const auto& c : runs) {
     const SweepRun& r = c.run->outcome.run;
     bool ok = c.eval >= 0;
@@ -105,14 +108,13 @@ Table convergence_table(const std::vector<RunConvergence>& runs) {
 }
 
 Table provenance_table(const Benchmark& b) {
-  Table t{{"Method", "feedback source", "image encoder", "text encoder", "env steps", "build"},
-          {}};
+  Table t{{"Method", "feedback source", "image encoder", "text encoder", "env steps", "build"}, {}};
   for (const auto& m : b.methods) {
     MethodInputsText in = inputs_of(b, m);
     t.rows.push_back({m, joined_or(in.feedback, "unknown (no config.toml)"),
                       joined_or(in.image, "unknown"), joined_or(in.text, "unknown"),
                       joined_or(in.steps, "– (none finished)"),
-                      joined_or(in.commits, "not recorded")});
+                      joined_or(in.commits, "not recorded"), joined_or(in.sets, "–")});
   }
   return t;
 }
@@ -122,7 +124,8 @@ std::string machines(const Benchmark& b) {
   for (const auto& r : b.runs) {
     const RunProvenance& p = r.provenance;
     for (const auto& host : p.hosts) {
-      add_distinct(seen, p.cpus.empty() ? host : fmt::format("{} ({})", host, fmt::join(p.cpus, "; ")));
+      add_distinct(seen,
+                   p.cpus.empty() ? host : fmt::format("{} ({})", host, fmt::join(p.cpus, "; ")));
     }
   }
   return joined_or(seen, "unknown (the runs recorded no where.jsonl)");

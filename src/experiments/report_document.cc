@@ -15,11 +15,20 @@ std::string escape_html(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -72,8 +81,8 @@ struct HtmlWriter {
   }
   std::string operator()(const Figure& f) const {
     std::string png = read_file(f.png);
-    std::string data = net::base64_encode(
-        {reinterpret_cast<const uint8_t*>(png.data()), png.size()});
+    std::string data =
+        net::base64_encode({reinterpret_cast<const uint8_t*>(png.data()), png.size()});
     return fmt::format(
         "<figure><img alt=\"{0}\" src=\"data:image/png;base64,{1}\"><figcaption>{0}"
         "</figcaption></figure>\n",

@@ -30,7 +30,8 @@ std::string columns(const Interval& i, double scale = 1) {
 std::string band_block(const std::string& name, const std::vector<double>& x,
                        const std::vector<Interval>& y, double x_scale) {
   std::string out = fmt::format("${} << EOD\n", name);
-  for (size_t i = 0; i < x.size(); ++i) out += fmt::format("{} {}\n", x[i] * x_scale, columns(y[i]));
+  for (size_t i = 0; i < x.size(); ++i)
+    out += fmt::format("{} {}\n", x[i] * x_scale, columns(y[i]));
   return out + "EOD\n";
 }
 
@@ -48,8 +49,7 @@ std::string aggregate_block(const std::string& name,
   std::string out = fmt::format("${} << EOD\n", name);
   for (size_t i = 0; i < aggregates.size(); ++i) {
     const auto& a = aggregates[i];
-    out += fmt::format("{} {} {} \"{}\"\n", i, columns(a.iqm, 100), columns(a.mean, 100),
-                       a.method);
+    out += fmt::format("{} {} {} \"{}\"\n", i, columns(a.iqm, 100), columns(a.mean, 100), a.method);
   }
   return out + "EOD\n";
 }
@@ -133,7 +133,8 @@ void draw_learning_curves(const std::vector<std::string>& tasks,
                                     "linespoints pt 7 ps 0.5"));  // a point per evaluation
     }
     panels += fmt::format("set title {}\n", gnuplot_quote(tasks[t]));
-    panels += items.empty() ? "set label 1 'no evaluations' at graph 0.4, graph 0.5\nplot NaN notitle\nunset label 1\n"
+    panels += items.empty() ? "set label 1 'no evaluations' at graph 0.4, graph 0.5\nplot NaN "
+                              "notitle\nunset label 1\n"
                             : fmt::format("plot {}\n", fmt::join(items, ", "));
   }
   script += fmt::format(

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "experiments/experiment_spec.h"
 #include "experiments/run_config.h"
 #include "experiments/run_dir.h"
 #include "experiments/sweep_plan_file.h"
@@ -22,8 +23,8 @@ EvalCurve read_evals(const RunDir& dir) {
   EvalCurve c;
   if (!fs::exists(dir.eval())) return c;
   CsvTable t = read_csv(dir.eval());
-  const int step = t.column("step"), success = t.column("success"),
-            any = t.column("success_any"), wall = t.column("wall_s");
+  const int step = t.column("step"), success = t.column("success"), any = t.column("success_any"),
+            wall = t.column("wall_s");
   for (const auto& row : t.rows) {
     c.step.push_back(row[step]);
     c.success.push_back(row[success]);
@@ -61,7 +62,26 @@ RunProvenance read_provenance(const RunDir& dir) {
 
 ReportRun read_run(const SweepRun& r) {
   RunDir dir{r.dir};
-  return {read_outcome(r), read_evals(dir), read_provenance(dir)};
+  ReportRun run{read_outcome(r), read_evals(dir), read_provenance(dir)};
+  run.provenance.method = r.method;
+  return run;
+}
+
+// Every arm's runs of the experiment in `dir`, each method labelled by its arm, and its variant;
+// arms not started yet (no sweep.json) are left out.
+std::vector<ReportRun> experiment_runs(const fs::path& dir, std::set<std::string>& variants) {
+  ExperimentSpec spec = parse_experiment(read_file(experiment_file(dir)), dir.filename().string());
+  variants.insert(spec.variant);
+  std::vector<ReportRun> runs;
+  for (const auto& arm : spec.arms) {
+    auto plan = load_plan(arm.name.empty() ? dir : dir / arm.name);
+    if (!plan) continue;
+    for (auto& run : load_sweep(*plan).runs) {
+      run.outcome.run.method = arm_label(arm, run.outcome.run.method);
+      runs.push_back(std::move(run));
+    }
+  }
+  return runs;
 }
 
 // The seeds, variant and budget the runs have between them.
@@ -104,7 +124,10 @@ void add_distinct(std::vector<std::string>& values, const std::string& v) {
 
 Benchmark load_sweep(const SweepPlan& plan) {
   Benchmark b{plan.methods, plan.tasks, {}, plan.variant, plan.steps, {}};
-  for (const auto& r : sweep_runs(plan)) b.runs.push_back(read_run(r));
+  for (const auto& r : sweep_runs(plan)) {
+    b.runs.push_back(read_run(r));
+    b.runs.back().provenance.sets = plan.sets;
+  }
   describe(b);
   b.steps = plan.steps;  // the plan's budget, also while runs are unfinished
   return b;
@@ -119,6 +142,10 @@ Benchmark load_benchmark(const std::vector<fs::path>& dirs) {
     b.runs.push_back(run);
   };
   for (const auto& dir : dirs) {
+    if (fs::exists(experiment_file(dir))) {
+      for (const auto& run : experiment_runs(dir, variants)) add(run);
+      continue;
+    }
     if (auto plan = load_plan(dir)) {
       Benchmark sweep = load_sweep(*plan);
       variants.insert(sweep.variant);
@@ -126,7 +153,8 @@ Benchmark load_benchmark(const std::vector<fs::path>& dirs) {
       continue;
     }
     std::vector<fs::path> runs = run_dirs_in(dir);
-    if (runs.empty()) fail("report: '{}' holds no run (no summary.json or sweep.json)", dir.string());
+    if (runs.empty())
+      fail("report: '{}' holds no run (no summary.json or sweep.json)", dir.string());
     for (const auto& run_dir : runs) {
       auto [run, variant] = identity_of(run_dir);
       variants.insert(variant);

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,10 +15,13 @@ namespace lagea::experiments {
 
 // What produced a run's numbers.
 struct RunProvenance {
+  std::string method;         // the method of the table it ran (a report may label it otherwise)
   std::string feedback;       // "builtin", "openai:URL", "replay:FILE" (config feedback.vlm)
   std::string vlm_model;      // feedback.model (what an openai: server is asked for)
   std::string image_encoder;  // image_encoder.spec
   std::string text_encoder;   // text_encoder.spec
+  // the sweep's --set overrides (sweep.json, an arm's included); none for a run of no sweep
+  std::optional<std::vector<std::string>> sets;
   std::vector<std::string> hosts, cpus, commits;  // one per distinct session value, in order
   bool has_config = false;                        // config.toml was there to read
 };
@@ -45,8 +49,9 @@ struct Benchmark {
 
 // Every run of the sweep's plan, in its order.
 Benchmark load_sweep(const SweepPlan& plan);
-// Each directory is a sweep directory (sweep.json: its plan's runs), a run directory
-// (summary.json) or a directory of run directories; methods and tasks in the order first met.
+// Each directory is an experiment directory (experiment.toml: each arm's sweep, its runs labelled
+// by arm), a sweep directory (sweep.json: its plan's runs), a run directory (summary.json) or a
+// directory of run directories; methods and tasks in the order first met.
 // Throws lagea::Error for a directory holding no run.
 Benchmark load_benchmark(const std::vector<std::filesystem::path>& dirs);
 

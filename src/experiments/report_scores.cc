@@ -89,8 +89,9 @@ std::vector<Block> results_blocks(const Benchmark& b) {
   for (const auto& r : b.runs) {
     if (r.outcome.finished) wall += r.outcome.wall_s, ++finished;
   }
-  blocks.push_back(Paragraph{fmt::format("{} of {} runs finished; summed training wall-clock {:.1f} h.",
-                                         finished, b.runs.size(), wall / 3600)});
+  blocks.push_back(
+      Paragraph{fmt::format("{} of {} runs finished; summed training wall-clock {:.1f} h.",
+                            finished, b.runs.size(), wall / 3600)});
   return blocks;
 }
 

@@ -32,7 +32,7 @@ struct Interval {
 };
 
 struct BootstrapOptions {
-  int reps = 2000;          // resamples; rliable's default of 50k changes the ends by < 0.01
+  int reps = 2000;           // resamples (rliable: 50k); 2k keeps a report of many runs quick
   double confidence = 0.95;  // two-sided percentile interval
 };
 

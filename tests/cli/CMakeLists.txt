@@ -84,3 +84,9 @@ add_test(NAME cli.ReportOfATinySweepHasEverySectionAndEmbedsItsFigures
                  ${CMAKE_BINARY_DIR}/test-tmp/report_test)
 set_tests_properties(cli.ReportOfATinySweepHasEverySectionAndEmbedsItsFigures
                      PROPERTIES TIMEOUT 300)
+
+# `lagea experiment list` and `run`: a tiny two-arm spec through the sweep engine and the report.
+add_test(NAME cli.ExperimentRunsEachArmAsASweepAndReportsThemByArm
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/experiment_test.sh $<TARGET_FILE:lagea>
+                 ${CMAKE_BINARY_DIR}/test-tmp/experiment_test)
+set_tests_properties(cli.ExperimentRunsEachArmAsASweepAndReportsThemByArm PROPERTIES TIMEOUT 300)

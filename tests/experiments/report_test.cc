@@ -16,19 +16,15 @@ namespace fs = std::filesystem;
 
 // A finished run directory as `lagea train` leaves it: summary.json, eval.csv (evaluations
 // every 100 steps, 0.6 s of wall-clock a step), config.toml and where.jsonl.
-void write_run(const fs::path& root, const std::string& task, const std::string& method,
-               int seed, const std::vector<double>& success) {
+void write_run(const fs::path& root, const std::string& task, const std::string& method, int seed,
+               const std::vector<double>& success) {
   fs::path dir = root / fmt::format("{}__{}__{}", task, method, seed);
   fs::create_directories(dir);
   RunDir run{dir};
-  nlohmann::json summary = {{"task", task},
-                            {"method", method},
-                            {"seed", seed},
-                            {"variant", "fixed"},
-                            {"steps", 500},
-                            {"interrupted", false},
-                            {"wall_s", 300.0},
-                            {"eval_success", success.back()},
+  nlohmann::json summary = {{"task", task},           {"method", method},
+                            {"seed", seed},           {"variant", "fixed"},
+                            {"steps", 500},           {"interrupted", false},
+                            {"wall_s", 300.0},        {"eval_success", success.back()},
                             {"eval_success_any", 1.0}};
   std::ofstream(run.summary()) << summary.dump();
   std::ofstream eval(run.eval());
@@ -68,10 +64,11 @@ TEST(Report, FindsRunsAndTabulatesThemInThePapersLayout) {
   EXPECT_EQ(b.seeds, (std::vector<int64_t>{1, 2}));
   EXPECT_EQ(b.steps, 500);
   std::string md = results_markdown(b);
-  EXPECT_TRUE(has(md, "| Task | lagea | sac |\n|---|---|---|\n"
-                      "| push | 50.0 (50.0) | 50.0 (50.0) |\n"
-                      "| reach | 100.0 (0.0) | 0.0 (0.0) |\n"
-                      "| Average | 75.0 (25.0) | 25.0 (25.0) |\n"))
+  EXPECT_TRUE(has(md,
+                  "| Task | lagea | sac |\n|---|---|---|\n"
+                  "| push | 50.0 (50.0) | 50.0 (50.0) |\n"
+                  "| reach | 100.0 (0.0) | 0.0 (0.0) |\n"
+                  "| Average | 75.0 (25.0) | 25.0 (25.0) |\n"))
       << md;
   EXPECT_TRUE(has(md, "Final-step success (the paper's and FuRL's protocol) (%)")) << md;
   EXPECT_TRUE(has(md, "| Average | 100.0 (0.0) | 100.0 (0.0) |")) << md;  // any-step
@@ -100,8 +97,9 @@ TEST(Report, WritesStatisticsConvergenceAndProvenance) {
   EXPECT_TRUE(has(md, "| push | sac | 0 of 2 | – | – |")) << md;
   EXPECT_TRUE(has(md, "Measured on: testhost (Test CPU x2).")) << md;
   // what produced the numbers
-  EXPECT_TRUE(has(md, "| lagea | built-in critic: reads simulator state (oracle feedback, not a "
-                      "VLM) | pixels | hash | 500 | abc1234 |"))
+  EXPECT_TRUE(has(md,
+                  "| lagea | built-in critic: reads simulator state (oracle feedback, not a "
+                  "VLM) | pixels | hash | 500 | abc1234 |"))
       << md;
   EXPECT_TRUE(has(md, "| sac | none (the method takes none) | none (no frames) | none | 500 |"))
       << md;
@@ -121,8 +119,9 @@ TEST(Report, WritesStatisticsConvergenceAndProvenance) {
   EXPECT_FALSE(has(html, "src=\"figures/"));
   EXPECT_FALSE(has(html, "src=\"http"));
   EXPECT_FALSE(has(html, "<link"));
-  EXPECT_TRUE(has(html, "<td>built-in critic: reads simulator state (oracle feedback, not a "
-                        "VLM)</td>"));
+  EXPECT_TRUE(has(html,
+                  "<td>built-in critic: reads simulator state (oracle feedback, not a "
+                  "VLM)</td>"));
 }
 
 TEST(Report, IsTheSameForTheSameSeed) {
