@@ -7,6 +7,7 @@
 #include "experiments/report_convergence.h"
 #include "experiments/report_document.h"
 #include "experiments/report_figures.h"
+#include "experiments/report_provenance.h"
 #include "experiments/run_dir.h"
 
 namespace lagea::experiments {

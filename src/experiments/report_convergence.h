@@ -1,7 +1,6 @@
 // When each run converged, in env steps and in wall-clock: the first evaluation from which
 // final-step success stays at or above a threshold for K evaluations in a row (report_stats.h's
-// ConvergenceRule); and what produced the numbers (feedback source, encoders, budget, build,
-// machine), read from the runs' directories.
+// ConvergenceRule).
 #pragma once
 
 #include <string>
@@ -26,11 +25,5 @@ std::string convergence_definition(const Benchmark& b, const ConvergenceRule& ru
 Table convergence_summary(const Benchmark& b, const std::vector<RunConvergence>& runs);
 // One row per run.
 Table convergence_table(const std::vector<RunConvergence>& runs);
-
-// Per method: feedback source (the built-in critic named as oracle feedback from simulator
-// state, not a VLM), encoders, env steps, seeds, builds.
-Table provenance_table(const Benchmark& b);
-// "host (cpu)" of every session of every run, "unknown" when none was recorded.
-std::string machines(const Benchmark& b);
 
 }  // namespace lagea::experiments

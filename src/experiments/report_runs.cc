@@ -84,7 +84,7 @@ std::vector<ReportRun> experiment_runs(const fs::path& dir, std::set<std::string
   return runs;
 }
 
-// The seeds, variant and budget the runs have between them.
+// The seeds the runs have between them and the largest budget.
 void describe(Benchmark& b) {
   std::set<int64_t> seeds;
   for (const auto& r : b.runs) {

@@ -31,6 +31,7 @@ for section in ["## What produced the numbers", "## IQM and mean over all task Ã
     assert section in md, section
 assert "| lagea | built-in critic: reads simulator state (oracle feedback, not a VLM) | pixels | hash | 600 |" in md, md
 assert "| sac | none (the method takes none) | none (no frames) | none | 600 |" in md, md
+assert "| eval.every=100 frames.size=16 " in md, md  # the sweep's --set overrides
 assert "Measured on: " + host + " (" in md, md  # with the CPU (where.jsonl)
 assert "not recorded" not in md, md  # each session's build commit (where.jsonl)
 for method in ["sac", "lagea"]:

@@ -96,7 +96,12 @@ TEST(Report, WritesStatisticsConvergenceAndProvenance) {
   EXPECT_TRUE(has(md, "| reach | lagea | 2 of 2 | 250 | 2.5 |")) << md;
   EXPECT_TRUE(has(md, "| push | sac | 0 of 2 | – | – |")) << md;
   EXPECT_TRUE(has(md, "Measured on: testhost (Test CPU x2).")) << md;
-  // what produced the numbers
+  // what produced the numbers (hand-made runs are no sweep's: no --set overrides known)
+  EXPECT_TRUE(has(md,
+                  "| Method | feedback source | image encoder | text encoder | env steps | "
+                  "build | --set overrides |"))
+      << md;
+  EXPECT_TRUE(has(md, "| abc1234 | see its config.toml (not a sweep's run) |")) << md;
   EXPECT_TRUE(has(md,
                   "| lagea | built-in critic: reads simulator state (oracle feedback, not a "
                   "VLM) | pixels | hash | 500 | abc1234 |"))
