@@ -6,7 +6,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 tool=$(command -v clang-format-14 || command -v clang-format || true)
 [ -n "$tool" ] || { echo "clang-format-14 is not installed (apt-get install clang-format-14)" >&2; exit 2; }
-mapfile -t files < <(git ls-files '*.cc' '*.h')
+# tracked files and new ones not yet added (a new file is checked before its first commit)
+mapfile -t files < <(git ls-files --cached --others --exclude-standard '*.cc' '*.h')
 if [ "${1:-}" = "--check" ]; then
   drift=()
   for f in "${files[@]}"; do

@@ -90,6 +90,7 @@ nlohmann::json run(const ExperimentFlags& f) {
     if (stopped) break;
   }
   if (f.launch.launcher == "slurm") {
+    if (f.launch.dry_run) return {};
     fmt::print("when the arrays are done: lagea report {} --out {}\n", out.string(),
                (out / "report").string());
   } else if (!stopped) {

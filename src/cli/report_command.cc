@@ -16,7 +16,8 @@ struct ReportFlags {
 void add_options(CLI::App& sub, ReportFlags& f) {
   experiments::ReportOptions& o = f.options;
   sub.add_option("dirs", f.dirs,
-                 "sweep directories (sweep.json), run directories, or directories of runs")
+                 "experiment (experiment.toml) or sweep (sweep.json) directories, run directories, "
+                 "or directories of runs")
       ->required();
   sub.add_option("--out", f.out, "report directory: report.md, report.html, figures/")->required();
   sub.add_option("--bootstrap-reps", o.bootstrap.reps, "stratified bootstrap resamples per CI")

@@ -26,6 +26,11 @@ sets = ["sac.hidden=32"]
 TOML
 "$lagea" experiment --specs "$dir/specs" list | grep -q "^tiny .*a test of the experiment runner (6 runs"
 run() { "$lagea" experiment run tiny --specs "$dir/specs" --steps 300 --seeds 1,2 --out "$dir/out" "$@"; }
+# on a cluster each arm is a job array of its own (--dry-run prints their scripts, writes nothing)
+run --launcher slurm --dry-run >"$dir/dry.log" 2>&1 || { cat "$dir/dry.log"; exit 1; }
+test "$(grep -c '^#SBATCH --array=0-1' "$dir/dry.log")" -eq 2
+grep -q "sweep --array-task .*/out/small-net" "$dir/dry.log"
+test ! -e "$dir/out"
 run >"$dir/run1.log" 2>&1 || { cat "$dir/run1.log"; exit 1; }
 for arm in plain small-net; do
   grep -q "| reach | 0.0 (0.0) |" "$dir/out/$arm/results.md"
