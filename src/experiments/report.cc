@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
+
 #include "experiments/report_aggregates.h"
 #include "experiments/report_convergence.h"
 #include "experiments/report_document.h"
@@ -104,6 +106,11 @@ std::vector<Block> convergence_section(const Benchmark& b, const ReportOptions& 
           convergence_table(runs)};
 }
 
+template <typename Predicate>
+bool any_of_runs(const Benchmark& b, Predicate p) {
+  return std::any_of(b.runs.begin(), b.runs.end(), p);
+}
+
 Document report_document(const Benchmark& b, const ReportOptions& o, const fs::path& figures) {
   Rng rng(o.seed);
   Document doc;
@@ -113,10 +120,17 @@ Document report_document(const Benchmark& b, const ReportOptions& o, const fs::p
   append(doc.blocks, provenance_section(b));
   doc.blocks.push_back(Heading{2, "Success per task"});
   append(doc.blocks, results_blocks(b));
-  append(doc.blocks, aggregate_section(b, o, rng, figures));
-  append(doc.blocks, improvement_section(b, o, rng, figures));
-  append(doc.blocks, profile_section(b, o, rng, figures));
-  append(doc.blocks, curves_section(b, o, rng, figures));
+  // the statistics and figures of no runs would be empty: a sweep reported while it runs
+  if (any_of_runs(b, [](const ReportRun& r) { return r.outcome.finished; })) {
+    append(doc.blocks, aggregate_section(b, o, rng, figures));
+    append(doc.blocks, improvement_section(b, o, rng, figures));
+    append(doc.blocks, profile_section(b, o, rng, figures));
+  } else {
+    doc.blocks.push_back(Paragraph{"No run has finished yet: no statistics over runs."});
+  }
+  if (any_of_runs(b, [](const ReportRun& r) { return !r.evals.step.empty(); })) {
+    append(doc.blocks, curves_section(b, o, rng, figures));
+  }
   append(doc.blocks, convergence_section(b, o));
   return doc;
 }

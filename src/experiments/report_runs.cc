@@ -161,6 +161,10 @@ Benchmark load_benchmark(const std::vector<fs::path>& dirs) {
       add(read_run(run));
     }
   }
+  if (b.runs.empty()) {
+    fail("report: '{}' holds no run yet (an experiment none of whose arms started)",
+         dirs.front().string());
+  }
   b.variant = fmt::format("{}", fmt::join(variants, " and "));
   describe(b);
   return b;

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "experiments/run_dir.h"
+#include "experiments/sweep_plan_file.h"
 #include "sweep_fixtures.h"
 
 namespace lagea::experiments {
@@ -135,6 +136,19 @@ TEST(Report, IsTheSameForTheSameSeed) {
   std::string first = read_file(write_report(b, {}, out / "a").markdown);
   std::string second = read_file(write_report(b, {}, out / "b").markdown);
   EXPECT_EQ(first, second);
+}
+
+// A sweep reported before any run finished: its tables say so, no statistics or figures.
+TEST(Report, OfASweepWithNoRunFinishedYetHasItsTablesOnly) {
+  fs::path out = fresh_dir("lagea_report_unfinished");
+  SweepPlan p = plan_in(out / "sweep");
+  save_or_check_plan(p);
+  ReportFiles files = write_report(load_benchmark({p.out}), {}, out / "report");
+  std::string md = read_file(files.markdown);
+  EXPECT_TRUE(has(md, "| reach | – | – |")) << md;
+  EXPECT_TRUE(has(md, "0 of 8 runs finished")) << md;
+  EXPECT_TRUE(has(md, "No run has finished yet")) << md;
+  EXPECT_FALSE(has(md, "![")) << md;
 }
 
 TEST(Report, RefusesADirectoryWithoutRuns) {
