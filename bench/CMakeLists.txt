@@ -14,7 +14,7 @@ add_executable(feedback_async_bench feedback_async_bench.cc)
 target_link_libraries(feedback_async_bench PRIVATE lagea_feedback lagea_net_testing)
 
 add_executable(encoders_bench encoders_bench.cc)
-target_link_libraries(encoders_bench PRIVATE lagea_encoders benchmark::benchmark)
+target_link_libraries(encoders_bench PRIVATE lagea_encoders benchmark::benchmark ${TORCH_LIBRARIES})
 
 add_executable(feedback_loop_bench feedback_loop_bench.cc)
 target_link_libraries(feedback_loop_bench PRIVATE lagea_experiments lagea_net_testing CLI11::CLI11)

@@ -1,5 +1,6 @@
-// Per-frame cost of the weightless image encoders, batched, at the training resolutions (84 and
-// 128 px) on synthetic frames, and of the hash text encoder per sentence. Run:
+// Per-frame cost of the weightless image encoders and of the fitted encoder's network (as
+// `lagea fit-encoder` writes it; untrained weights cost the same), batched, at the training
+// resolutions (84 and 128 px) on synthetic frames, and of the hash text encoder per sentence. Run:
 //   build/bench/encoders_bench --benchmark_counters_tabular=true
 // Time is wall time and CPU is the whole process's (all threads); on a shared machine CPU/frame
 // is the honest cost. frames/s is per wall second. Threads: LAGEA_THREADS (default 1: in
@@ -7,8 +8,10 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
+#include <filesystem>
 
 #include "core/rng.h"
+#include "encoders/fitted_network.h"
 #include "encoders/image_encoder.h"
 #include "encoders/text_encoder.h"
 #include "encoders/threads.h"
@@ -30,10 +33,10 @@ std::vector<lagea::render::Image> frames(int size, int count) {
   return out;
 }
 
-void BM_ImageEncoder(benchmark::State& state, const std::string& spec) {
+void BM_ImageEncoder(benchmark::State& state, const ImageEncoderConfig& config) {
   const int size = static_cast<int>(state.range(0));
-  // default configs: each backend resizes the frame to its own input size
-  auto encoder = make_image_encoder({.spec = spec});
+  // each backend resizes the frame to its own input size
+  auto encoder = make_image_encoder(config);
   const auto batch = frames(size, kBatch);
   for (auto _ : state) benchmark::DoNotOptimize(encoder->encode(batch));
   state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()) * kBatch,
@@ -54,8 +57,18 @@ void BM_HashText(benchmark::State& state) {
 const bool registered = [] {
   const char* env = std::getenv("LAGEA_THREADS");
   set_torch_threads(env ? std::atoi(env) : 1);
-  for (const char* spec : {"pixels", "randconv", "histogram"}) {
-    benchmark::RegisterBenchmark(spec, BM_ImageEncoder, std::string(spec))
+  // the fitted encoder's network at its default size, loaded as torchscript:FILE
+  const auto fitted = std::filesystem::temp_directory_path() / "encoders_bench_fitted.pt";
+  make_fitted_network(FittedNetworkConfig{}, 84, 1).save(fitted.string());
+  ImageEncoderConfig fitted_config{.spec = "torchscript:" + fitted.string()};
+  fitted_config.torchscript.preprocess = {.crop = "none", .size = 84, .normalise = "clip"};
+  const std::pair<const char*, ImageEncoderConfig> encoders[] = {
+      {"pixels", {.spec = "pixels"}},
+      {"randconv", {.spec = "randconv"}},
+      {"histogram", {.spec = "histogram"}},
+      {"fitted", fitted_config}};
+  for (const auto& [name, config] : encoders) {
+    benchmark::RegisterBenchmark(name, BM_ImageEncoder, config)
         ->Arg(84)
         ->Arg(128)
         ->MeasureProcessCPUTime()

@@ -1,6 +1,7 @@
 add_library(lagea_cli_lib commands.cc parse.cc render_command.cc
             tasks_command.cc rollout_command.cc goal_image_command.cc)
-target_sources(lagea_cli_lib PRIVATE probe_encoder_command.cc probe_reward_command.cc)
+target_sources(lagea_cli_lib PRIVATE probe_encoder_command.cc probe_reward_command.cc
+               fit_encoder_command.cc)
 target_sources(lagea_cli_lib PRIVATE train_command.cc eval_command.cc plot_command.cc
                episode_card_command.cc)
 target_link_libraries(lagea_cli_lib PUBLIC lagea_experiments)
@@ -13,7 +14,7 @@ target_link_libraries(lagea_cli_lib PUBLIC lagea_feedback)
 target_compile_definitions(lagea_cli_lib PRIVATE
                            LAGEA_EXPERIMENTS_DIR="${CMAKE_SOURCE_DIR}/experiments")
 # the commit the binary is built from, for each run's where.jsonl: refreshed at every build,
-# linked into the lagea binary only (test binaries keep where_ran.cc's weak "unknown")
+# linked into the lagea binary only (test binaries keep core/build_info.cc's weak "unknown")
 set(LAGEA_BUILD_COMMIT_CC ${CMAKE_CURRENT_BINARY_DIR}/build_commit.cc)
 add_custom_target(lagea_build_commit
                   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}

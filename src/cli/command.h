@@ -26,6 +26,7 @@ Command tasks_command();
 Command rollout_command();
 Command goal_image_command();
 Command probe_encoder_command();
+Command fit_encoder_command();
 Command probe_reward_command();
 Command train_command();
 Command eval_command();

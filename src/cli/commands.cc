@@ -11,6 +11,7 @@ const std::vector<Command>& commands() {
       rollout_command(),
       goal_image_command(),
       probe_encoder_command(),
+      fit_encoder_command(),
       probe_reward_command(),
       train_command(),
       eval_command(),

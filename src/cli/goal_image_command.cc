@@ -16,13 +16,6 @@ std::string camera_for(const std::string& task, const std::string& requested) {
   return requested.empty() ? tasks::resolve_task_name(task).family->default_camera : requested;
 }
 
-bool is_family(const std::string& name) {
-  for (const tasks::Family* f : tasks::families()) {
-    if (f->name == name) return true;
-  }
-  return false;
-}
-
 std::string described(const env::GoalImage& goal) {
   if (goal.step == 0) return "posed: the expert did not succeed, the object is put at the goal";
   return fmt::format("first success at step {}", goal.step);
@@ -76,7 +69,7 @@ Command goal_image_command() {
             sub.add_option("--out", o->out, "PNG file to write")->capture_default_str();
             return [o]() -> nlohmann::json {
               auto [width, height] = parse_size(o->size);
-              if (o->env.task == "all" || is_family(o->env.task)) {
+              if (o->env.task == "all" || tasks::find_family(o->env.task)) {
                 return contact_sheet(*o, width, height);
               }
               const auto goal = env::goal_image(o->env, o->camera, width, height);

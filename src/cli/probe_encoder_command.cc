@@ -90,7 +90,7 @@ Command probe_encoder_command() {
             add_env_options(sub, o->probe.env);
             sub.add_option("--image-encoder", o->specs,
                            "encoder spec, repeatable: pixels, randconv, histogram, "
-                           "torchscript:FILE")
+                           "torchscript:FILE, fitted:FILE")
                 ->capture_default_str();
             sub.add_option("--episodes", o->probe.episodes, "expert and random episodes each")
                 ->capture_default_str();

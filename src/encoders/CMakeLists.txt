@@ -1,5 +1,7 @@
 add_library(lagea_encoders
   embedding_cache.cc
+  fit_encoder.cc
+  fitted_network.cc
   hash_text_encoder.cc
   histogram_encoder.cc
   image_encoder.cc

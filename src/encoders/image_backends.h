@@ -14,5 +14,6 @@ std::unique_ptr<ImageEncoder> make_histogram_encoder(const HistogramConfig& conf
 std::unique_ptr<ImageEncoder> make_torchscript_image_encoder(const std::string& path,
                                                              const TorchScriptImageConfig& config,
                                                              int batch);
+std::unique_ptr<ImageEncoder> make_fitted_image_encoder(const std::string& path, int batch);
 
 }  // namespace lagea::encoders

@@ -44,9 +44,13 @@ std::unique_ptr<ImageEncoder> make_image_encoder(const ImageEncoderConfig& confi
     return make_torchscript_image_encoder(spec.substr(prefix.size()), config.torchscript,
                                           config.batch);
   }
+  const std::string fitted = "fitted:";
+  if (spec.starts_with(fitted) && spec.size() > fitted.size()) {
+    return make_fitted_image_encoder(spec.substr(fitted.size()), config.batch);
+  }
   fail(
-      "image encoder spec '{}' is unknown (expected pixels, randconv, histogram or "
-      "torchscript:FILE)",
+      "image encoder spec '{}' is unknown (expected pixels, randconv, histogram, "
+      "torchscript:FILE or fitted:FILE)",
       spec);
 }
 

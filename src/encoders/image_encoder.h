@@ -5,6 +5,7 @@
 //   randconv           a fixed, seeded random convolutional feature network (weightless, libtorch)
 //   histogram          spatial colour histograms + gradient-orientation histograms (weightless)
 //   torchscript:FILE   a TorchScript module, e.g. LIV's or CLIP's image tower (tools/)
+//   fitted:FILE        a CNN `lagea fit-encoder` fitted on scripted-expert videos (fit_encoder.h)
 #pragma once
 
 #include <cstdint>
@@ -85,7 +86,8 @@ struct ImageEncoderConfig {
 
   template <class V>
   void visit(V& v) {
-    v("spec", spec, "pixels|randconv|histogram|torchscript:FILE (see docs/encoders.md)");
+    v("spec", spec,
+      "pixels|randconv|histogram|torchscript:FILE|fitted:FILE (see docs/encoders.md)");
     v("batch", batch, "frames per forward pass; bounds activation memory", at_least(1));
     v.section("pixels", pixels);
     v.section("randconv", randconv);

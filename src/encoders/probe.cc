@@ -67,6 +67,7 @@ ProbeData record_probe(const ProbeConfig& config) {
   }
   env::Environment env(config.env);
   ProbeData data;
+  data.instruction = env.task().instruction;
   const auto start = Clock::now();
   int64_t frames = 0;
   for (int i = 0; i < config.episodes; ++i) {

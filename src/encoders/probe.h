@@ -40,6 +40,7 @@ struct ProbeEpisode {
 };
 
 struct ProbeData {
+  std::string instruction;           // the task's LaGEA instruction
   std::vector<render::Image> goals;  // per usable seed: the expert's first success frame
   std::vector<int> goal_steps;       // (goals) frame index of that success in the expert episode
   std::vector<ProbeEpisode> expert;  // (goals) one expert episode per goal

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "core/build_info.h"
 #include "core/error.h"
 
 namespace lagea::experiments {
@@ -23,9 +24,6 @@ std::string host_name() {
 }
 
 }  // namespace
-
-// weak: the lagea binary's generated definition replaces it
-__attribute__((weak)) const char* build_commit() { return "unknown"; }
 
 std::string cpu_description() {
   std::ifstream in("/proc/cpuinfo");

@@ -11,11 +11,6 @@
 
 namespace lagea::experiments {
 
-// The commit the running binary was built from (`git describe --always --dirty`): the lagea
-// binary links a generated definition (src/cli/build_commit.cmake), other binaries get
-// "unknown".
-const char* build_commit();
-
 // The CPU this process runs on: /proc/cpuinfo's model name and the cores its affinity allows
 // (a Slurm allocation's, under Slurm).
 std::string cpu_description();

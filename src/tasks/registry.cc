@@ -119,12 +119,17 @@ std::vector<const Family*> families() { return store().all(); }
 
 const Family& register_family(Family family) { return store().add(std::move(family)); }
 
-const Family& family(std::string_view name) {
-  std::vector<std::string> names;
+const Family* find_family(std::string_view name) {
   for (const Family* f : families()) {
-    if (f->name == name) return *f;
-    names.push_back(f->name);
+    if (f->name == name) return f;
   }
+  return nullptr;
+}
+
+const Family& family(std::string_view name) {
+  if (const Family* f = find_family(name)) return *f;
+  std::vector<std::string> names;
+  for (const Family* f : families()) names.push_back(f->name);
   fail("task family '{}' is not known (expected one of: {})", name, fmt::join(names, ", "));
 }
 

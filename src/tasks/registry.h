@@ -19,6 +19,8 @@ std::vector<const Family*> families();
 const Family& register_family(Family family);
 // Throws lagea::Error listing the known families.
 const Family& family(std::string_view name);
+// Null when no family is called `name`.
+const Family* find_family(std::string_view name);
 
 // Canonical names of all tasks of all families ("reach-v2", ...).
 std::vector<std::string> task_names();

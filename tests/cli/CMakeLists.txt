@@ -18,6 +18,11 @@ add_test(NAME cli.FetchTasksRunThroughEveryCommand
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/fetch_cli_test.sh $<TARGET_FILE:lagea>
                  ${CMAKE_BINARY_DIR}/test-tmp/fetch_cli_test)
 
+# fit-encoder writes a module and its metadata; probe-encoder and train load it as fitted:FILE.
+add_test(NAME cli.FittedEncoderIsWrittenLoadedAndLabelled
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/fit_encoder_test.sh $<TARGET_FILE:lagea>
+                 ${CMAKE_BINARY_DIR}/test-tmp/fit_encoder_test)
+
 # A VLM server that never answers: one Ctrl-C ends the run in delivery.stop_drain_s (exit 3), a
 # second one a second later at once (exit 130).
 add_test(NAME cli.HungVlmServerDoesNotHoldCtrlC

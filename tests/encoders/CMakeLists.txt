@@ -1,5 +1,6 @@
 add_executable(encoders_tests
   embedding_cache_test.cc
+  fit_encoder_test.cc
   image_encoder_test.cc
   openai_text_encoder_test.cc
   preprocess_test.cc
@@ -7,7 +8,8 @@ add_executable(encoders_tests
   probe_stats_test.cc
   text_encoder_test.cc
   torchscript_test.cc)
-target_link_libraries(encoders_tests PRIVATE lagea_encoders lagea_net_testing GTest::gtest_main)
+target_link_libraries(encoders_tests PRIVATE lagea_encoders lagea_net_testing GTest::gtest_main
+                      ${TORCH_LIBRARIES})
 # tiny_linear.pt is made by tools/make_encoder_fixture.py
 target_compile_definitions(encoders_tests PRIVATE
   LAGEA_ENCODER_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data/encoders")
