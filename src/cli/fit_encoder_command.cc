@@ -24,16 +24,6 @@ std::vector<std::string> fit_tasks(const std::string& name) {
   return {tasks::resolve_task_name(name).task};
 }
 
-nlohmann::json scores_json(const encoders::FitReport& r) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& s : r.probe) {
-    out.push_back({{"task", s.task},
-                   {"fitted", {{"spearman", s.fitted.spearman}, {"auc", s.fitted.auc}}},
-                   {"pixels", {{"spearman", s.pixels.spearman}, {"auc", s.pixels.auc}}}});
-  }
-  return out;
-}
-
 void print_summary(const encoders::FitReport& r, const std::string& out) {
   double fitted_rho = 0, fitted_auc = 0, pixels_rho = 0, pixels_auc = 0;
   for (const auto& s : r.probe) {
@@ -86,7 +76,7 @@ Command fit_encoder_command() {
           return {
               {"out", o->out},
               {"tasks", tasks},
-              {"probe", scores_json(report)},
+              {"probe", report.metadata["probe"]},  // as FILE.json has it
               {"seconds",
                {{"render", report.render_s}, {"fit", report.fit_s}, {"probe", report.probe_s}}}};
         };
