@@ -254,7 +254,6 @@ TEST(EnvUpstream, FetchStartsWhereUpstreamDoes) {
 
 TEST(EnvUpstream, ExpertSucceedsOnEveryTask) {
   for (const auto& name : tasks::task_names()) {
-    if (name == "FetchSlide-v4") continue;  // its expert succeeds on about a third (docs/tasks.md)
     const std::string dir = upstream_assets(*tasks::resolve_task_name(name).family);
     if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no upstream assets at " << dir;
     Environment env({.task = name, .assets = dir});

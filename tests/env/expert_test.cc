@@ -12,8 +12,6 @@ namespace {
 class ExpertTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ExpertTest, SucceedsAtTheFinalStep) {
-  // Slide's expert strikes the puck and succeeds on about a third (docs/tasks.md): its own test.
-  if (GetParam() == "FetchSlide-v4") GTEST_SKIP() << "see ExpertSlide.SucceedsOnSomeSeeds";
   Environment env({.task = GetParam(), .variant = "random"});
   const auto summary = rollout(env, {.policy = "expert", .episodes = 3, .seed = 100});
   for (size_t i = 0; i < summary.episodes.size(); ++i) {
@@ -51,10 +49,24 @@ TEST_P(ExpertTest, GoalImageIsTheFirstSuccessFrame) {
   EXPECT_EQ(env.render(camera, 32, 32).rgb, goal.image.rgb);
 }
 
-TEST(ExpertSlide, SucceedsOnSomeSeeds) {
+// Slide's goals reach 0.8 m beyond the puck, farther than the strongest poke the arm gives glides:
+// its expert misses some of those (docs/tasks.md), so it gets a rate over more seeds.
+TEST(ExpertSlide, SucceedsOnMostSeeds) {
   Environment env({.task = "FetchSlide-v4", .variant = "random"});
-  const auto summary = rollout(env, {.policy = "expert", .episodes = 10, .seed = 1000});
-  EXPECT_GE(summary.final_rate(), 0.2);  // 4 of 10 when measured; random: 0 of 20
+  const auto summary = rollout(env, {.policy = "expert", .episodes = 20, .seed = 1000});
+  EXPECT_GE(summary.final_rate(), 0.8);  // 18 of 20 when measured; random: 0 of 20
+}
+
+// The Fetch robot starts every episode's clock at 0: Slide's expert times its poke by it.
+TEST(ExpertSlide, EpisodeClockStartsAtZero) {
+  Environment env({.task = "FetchSlide-v4", .variant = "random"});
+  for (uint64_t seed : {1u, 2u}) {
+    env.reset(seed);
+    EXPECT_EQ(env.physics().data()->time, 0.0);
+    for (int t = 0; t < 5; ++t) env.step(env.expert_action());
+    EXPECT_NEAR(env.physics().data()->time, 5 * env.substeps() * env.physics().model()->opt.timestep,
+                1e-9);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(AllTasks, ExpertTest, ::testing::ValuesIn(tasks::task_names()),

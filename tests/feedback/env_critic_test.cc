@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <numbers>
 
 #include "feedback/builtin_critic.h"
 #include "feedback/env_record.h"
@@ -102,8 +103,9 @@ TEST(CriticOnExperts, FetchPickAndPlaceWithOpenFingersIsAFailedGrasp) {
   EXPECT_EQ(critic(r).primary_error.code, codes::kFailedGrasp);
 }
 
-// Fetch: Slide's expert with its push at full speed drives the puck past the goal on some seeds;
-// the first such episode of seeds 1-20 is drift from the goal.
+// Fetch: Slide's expert with its pokes (at least 0.3 strong) at full strength and turned 15 degrees
+// drives the puck past the goal and beside it on some seeds; the first such episode of seeds 1-20
+// is drift from the goal.
 TEST(CriticOnExperts, FetchSlideStruckPastTheGoalIsDrift) {
   const Policy strike = [](env::Environment& e, const env::StepInfo& info) {
     auto a = e.expert_action();
@@ -111,8 +113,10 @@ TEST(CriticOnExperts, FetchSlideStruckPastTheGoalIsDrift) {
         info.tcp[2] < info.object[2] + 0.02 &&
         std::hypot(info.tcp[0] - info.object[0], info.tcp[1] - info.object[1]) < 0.06;
     const double n = std::hypot(a[0], a[1]);
-    if (pushing && n > 1e-3) {
-      for (int i = 0; i < 2; ++i) a[i] = static_cast<float>(a[i] / n);
+    if (pushing && n >= 0.25) {
+      const double turn = std::atan2(a[1], a[0]) + 15 * std::numbers::pi / 180;
+      a[0] = static_cast<float>(std::cos(turn));
+      a[1] = static_cast<float>(std::sin(turn));
     }
     return a;
   };

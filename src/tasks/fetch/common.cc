@@ -1,6 +1,7 @@
 #include "tasks/fetch/common.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace lagea::tasks::fetch {
 
@@ -11,6 +12,11 @@ Action move(const Vec3& from, const Vec3& to, float fingers, double gain) {
   }
   a[3] = fingers;
   return a;
+}
+
+int elapsed_steps(const Scene& scene) {
+  const double step_seconds = kSubsteps * scene.model->opt.timestep;
+  return static_cast<int>(std::lround(scene.physics->data()->time / step_seconds));
 }
 
 }  // namespace lagea::tasks::fetch

@@ -11,6 +11,12 @@ inline constexpr const char* kFamily = "fetch";
 inline constexpr double kSuccessDistance = 0.05;
 // Upstream: an action unit moves the mocap this far per env step.
 inline constexpr double kActionScale = 0.05;
+// Upstream: 50-step episodes of 20 physics steps each.
+inline constexpr int kHorizon = 50;
+inline constexpr int kSubsteps = 20;
+
+// Env steps since the episode began: the Fetch robot starts every episode's clock at 0.
+int elapsed_steps(const Scene& scene);
 
 // The action that moves point `from` toward `to`: a fraction `gain` of the gap per step, each
 // axis clipped to [-1, 1], and the finger command (+1 opens; ignored where fingers are blocked).

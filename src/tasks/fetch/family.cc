@@ -58,8 +58,8 @@ Family fetch_family() {
       .action_meaning =
           "mocap = gripper + 0.05 m x clip(a0:3); fingers ctrl = finger qpos + a3 (PickAndPlace "
           "only, +1 opens)",
-      .horizon = 50,
-      .substeps = 20,
+      .horizon = fetch::kHorizon,
+      .substeps = fetch::kSubsteps,
       .default_camera = "front",
       .cameras = {"front", "overview", "head_camera_rgb", "gripper_camera_rgb",
                   "external_camera_0"},

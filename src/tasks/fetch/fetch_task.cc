@@ -105,6 +105,11 @@ Vec3 FetchTask::object_pos(const Scene& scene) const {
   return scene.physics->site_pos(object_site_);
 }
 
+Vec3 FetchTask::object_velocity(const Scene& scene) const {
+  const double* v = scene.physics->data()->qvel + scene.model->jnt_dofadr[object_joint_];
+  return {v[0], v[1], v[2]};
+}
+
 std::array<double, 4> FetchTask::object_quat(const Scene& scene) const {
   if (!has_object()) return {1, 0, 0, 0};
   return site_quat(*scene.physics, object_site_);

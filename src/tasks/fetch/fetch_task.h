@@ -39,6 +39,8 @@ class FetchTask : public Task {
  protected:
   FetchTask(TaskInfo info, Sampling sampling) : info_(std::move(info)), sampling_(sampling) {}
   bool has_object() const { return !info_.goal_is_for_hand; }
+  // The object's linear velocity in world coordinates (its free joint's first three dofs).
+  Vec3 object_velocity(const Scene& scene) const;
 
  private:
   TaskInfo info_;

@@ -118,8 +118,7 @@ void Robot::reset(sim::Physics& physics, const TaskInfo& task, int substeps) {
                    copied(d->act, m->na),
                    copied(d->mocap_pos, 3 * m->nmocap),
                    copied(d->mocap_quat, 4 * m->nmocap),
-                   copied(d->qacc_warmstart, m->nv),
-                   d->time};
+                   copied(d->qacc_warmstart, m->nv)};
   }
   std::copy(start_->qpos.begin(), start_->qpos.end(), d->qpos);
   std::copy(start_->qvel.begin(), start_->qvel.end(), d->qvel);
@@ -127,7 +126,7 @@ void Robot::reset(sim::Physics& physics, const TaskInfo& task, int substeps) {
   std::copy(start_->mocap_pos.begin(), start_->mocap_pos.end(), d->mocap_pos);
   std::copy(start_->mocap_quat.begin(), start_->mocap_quat.end(), d->mocap_quat);
   std::copy(start_->qacc_warmstart.begin(), start_->qacc_warmstart.end(), d->qacc_warmstart);
-  d->time = start_->time;
+  d->time = 0;  // the episode's clock: tasks read the elapsed steps off it (fetch::elapsed_steps)
   physics.forward();
 }
 

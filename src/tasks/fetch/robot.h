@@ -38,7 +38,6 @@ class Robot final : public Embodiment {
  private:
   struct Start {  // the state after the set-up, warm start included (every episode is alike)
     std::vector<double> qpos, qvel, act, mocap_pos, mocap_quat, qacc_warmstart;
-    double time = 0;
   };
   void set_up(sim::Physics& physics, const TaskInfo& task, int substeps) const;
 
