@@ -64,8 +64,8 @@ TEST(ExpertSlide, EpisodeClockStartsAtZero) {
     env.reset(seed);
     EXPECT_EQ(env.physics().data()->time, 0.0);
     for (int t = 0; t < 5; ++t) env.step(env.expert_action());
-    EXPECT_NEAR(env.physics().data()->time, 5 * env.substeps() * env.physics().model()->opt.timestep,
-                1e-9);
+    EXPECT_NEAR(env.physics().data()->time,
+                5 * env.substeps() * env.physics().model()->opt.timestep, 1e-9);
   }
 }
 
