@@ -1,4 +1,4 @@
-add_executable(env_tests environment_test.cc expert_test.cc video_test.cc)
+add_executable(env_tests environment_test.cc expert_test.cc fetch_fidelity_test.cc video_test.cc)
 target_link_libraries(env_tests PRIVATE lagea_env GTest::gtest_main)
 lagea_gtests(env_tests)
 target_link_libraries(env_tests PRIVATE gif)

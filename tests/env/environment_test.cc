@@ -5,11 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 
 #include "core/error.h"
 #include "tasks/registry.h"
+#include "upstream_assets.h"
 
 namespace lagea::env {
 namespace {
@@ -215,14 +215,6 @@ TEST_P(EnvTest, DenseRewardIsBoundedAndOneAtSuccess) {
     succeeded = s.info.success;
   }
   EXPECT_TRUE(succeeded);
-}
-
-// Upstream scenes: ../shared/assets/{metaworld_v2,fetch} beside the checkout, or
-// LAGEA_UPSTREAM_ASSETS naming the folder that holds them.
-std::string upstream_assets(const tasks::Family& family) {
-  const char* dir = std::getenv("LAGEA_UPSTREAM_ASSETS");
-  const char* sub = family.name == "metaworld" ? "metaworld_v2" : family.name.c_str();
-  return (std::filesystem::path(dir ? dir : LAGEA_DEFAULT_UPSTREAM_ASSETS) / sub).string();
 }
 
 TEST(EnvUpstream, LoadsAndStepsEveryTask) {
