@@ -28,37 +28,6 @@ TaskInfo::Qpos initial_qpos(double base_x, std::optional<Vec3> object) {
   return q;
 }
 
-Action push_expert(const Scene& scene, const Configuration& config, const Vec3& object,
-                   double (*speed)(double remaining)) {
-  // The closed fingers are 2.7 cm thick: touching the 5 cm object, the grip is 4 cm from its
-  // centre. Approach from 6.5 cm (clear of a turned block), push a little below the centre so that
-  // the object does not tip, and stop 2 cm from the goal rather than risk a second approach.
-  constexpr double kContact = 0.04, kApproach = 0.065, kHover = 0.06, kDone = 0.02;
-  const Vec3 grip = scene.embodiment->tcp(*scene.physics);
-  const double remaining = xy_distance(object, config.goal);
-  if (remaining < kDone) return move(grip, grip, -1.0f);
-  const Vec3 dir = {(config.goal[0] - object[0]) / remaining,
-                    (config.goal[1] - object[1]) / remaining, 0};
-  const Vec3 rel = sub(grip, object);
-  const double along = rel[0] * dir[0] + rel[1] * dir[1];
-  const double lateral = std::abs(rel[0] * dir[1] - rel[1] * dir[0]);
-  const bool low = grip[2] < object[2] + 0.02;
-  const double z = object[2] - 0.01;
-  if (low && along < -0.015 && lateral < 0.025) {  // in place: push along the line at `speed`
-    Action a = move(grip, {object[0] - kContact * dir[0], object[1] - kContact * dir[1], z}, -1.0f);
-    const double push = std::min(speed(remaining), remaining) / kActionScale;
-    for (int i = 0; i < 2; ++i)
-      a[i] = static_cast<float>(std::clamp(a[i] + push * dir[i], -1.0, 1.0));
-    return a;
-  }
-  const Vec3 behind = {object[0] - kApproach * dir[0], object[1] - kApproach * dir[1], z};
-  if (xy_distance(grip, behind) > 0.015) {  // travel above the object's height
-    if (low) return move(grip, {grip[0], grip[1], object[2] + kHover}, -1.0f);
-    return move(grip, {behind[0], behind[1], object[2] + kHover}, -1.0f);
-  }
-  return move(grip, behind, -1.0f);
-}
-
 void FetchTask::bind(const sim::Physics& physics) {
   target_ = physics.site_id("target0");
   if (!has_object()) return;

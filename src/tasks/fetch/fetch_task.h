@@ -52,10 +52,4 @@ class FetchTask : public Task {
 // `base_x`) and, where there is one, the object parked on the table (place() then moves it).
 TaskInfo::Qpos initial_qpos(double base_x, std::optional<Vec3> object = {});
 
-// Pushing with closed fingers (Push, Slide): rise, go behind the object on the line from the goal
-// through it, descend, then push along the line; `speed(remaining)` caps the push's speed in m
-// per env step (Slide: the speed from which the puck slides to rest at the goal).
-Action push_expert(const Scene& scene, const Configuration& config, const Vec3& object,
-                   double (*speed)(double remaining));
-
 }  // namespace lagea::tasks::fetch
