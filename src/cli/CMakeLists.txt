@@ -8,7 +8,7 @@ target_link_libraries(lagea_cli_lib PUBLIC lagea_experiments)
 target_link_libraries(lagea_cli_lib PUBLIC lagea_render lagea_env CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_link_libraries(lagea_cli_lib PUBLIC lagea_encoders)
 target_sources(lagea_cli_lib PRIVATE reflect_command.cc sweep_command.cc sweep_launch.cc
-               report_command.cc experiment_command.cc)
+               report_command.cc experiment_command.cc trajectory_strip_command.cc)
 target_link_libraries(lagea_cli_lib PUBLIC lagea_feedback)
 # where `lagea experiment` finds the named experiments' spec files by default
 target_compile_definitions(lagea_cli_lib PRIVATE

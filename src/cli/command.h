@@ -36,5 +36,6 @@ Command reflect_command();
 Command sweep_command();
 Command report_command();
 Command experiment_command();
+Command trajectory_strip_command();
 
 }  // namespace lagea::cli

@@ -21,6 +21,7 @@ const std::vector<Command>& commands() {
       sweep_command(),
       report_command(),
       experiment_command(),
+      trajectory_strip_command(),
   };
   // clang-format on
   return table;

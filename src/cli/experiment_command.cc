@@ -19,6 +19,7 @@ struct ExperimentFlags {
   std::string name, out;
   int64_t steps = 0;  // 0: the spec's
   std::vector<int64_t> seeds;
+  std::vector<std::string> tasks, sets, params;
   int jobs = experiments::SweepPlan{}.jobs;
   LaunchFlags launch;
   CLI::App *list = nullptr, *run = nullptr;
@@ -29,6 +30,12 @@ void add_run_options(CLI::App& run, ExperimentFlags& f) {
   run.add_option("--steps", f.steps, "env steps per run instead of the spec's (the paper's)")
       ->check(CLI::PositiveNumber);
   run.add_option("--seeds", f.seeds, "comma-separated seeds instead of the spec's")->delimiter(',');
+  run.add_option("--tasks", f.tasks, "comma-separated tasks instead of the spec's (every arm)")
+      ->delimiter(',');
+  run.add_option("--set", f.sets, "KEY=VALUE override of every run, after the spec's (repeatable)");
+  run.add_option("--param", f.params,
+                 "NAME=VALUE of a spec parameter, e.g. an external model's endpoint (repeatable; "
+                 "lagea experiment list names them)");
   run.add_option("--jobs", f.jobs, "runs at a time, one libtorch thread each (local launcher)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -37,19 +44,34 @@ void add_run_options(CLI::App& run, ExperimentFlags& f) {
 }
 
 size_t runs_of(const ExperimentSpec& s) {
-  size_t methods = 0;
-  for (const auto& arm : s.arms) methods += arm.methods.size();
-  return methods * s.tasks.size() * s.seeds.size();
+  size_t runs = 0;
+  for (const auto& arm : s.arms) {
+    runs += arm.methods.size() * (arm.tasks.empty() ? s.tasks : arm.tasks).size();
+  }
+  return runs * s.seeds.size();
+}
+
+// A spec's parameters as `list` shows them: required ones first, they decide whether it runs.
+void print_params(const ExperimentSpec& s) {
+  for (const auto* p : experiments::required_params(s)) {
+    fmt::print("{:<26} needs --param {}=...: {}\n", "", p->name, p->about);
+  }
+  for (const auto& p : s.params) {
+    if (p.fallback)
+      fmt::print("{:<26} --param {} (default {}): {}\n", "", p.name, *p.fallback, p.about);
+  }
 }
 
 nlohmann::json list(const ExperimentFlags& f) {
-  nlohmann::json names = nlohmann::json::array();
+  nlohmann::json names = nlohmann::json::array(), external = nlohmann::json::array();
   for (const auto& s : experiments::list_experiments(f.specs)) {
     fmt::print("{:<26} {} ({} runs of {} steps)\n{:<26} {}\n", s.name, s.reproduces, runs_of(s),
                s.steps, "", s.description);
+    print_params(s);
     names.push_back(s.name);
+    if (!experiments::required_params(s).empty()) external.push_back(s.name);
   }
-  return {{"experiments", names}};
+  return {{"experiments", names}, {"need_params", external}};
 }
 
 // The spec file's text kept in the experiment directory; a directory made by another version
@@ -68,7 +90,8 @@ void save_or_check_spec(const fs::path& specs, const std::string& name, const fs
 nlohmann::json run(const ExperimentFlags& f) {
   ExperimentSpec spec = experiments::find_experiment(f.specs, f.name);
   fs::path out = f.out.empty() ? fs::path("runs") / spec.name : fs::path(f.out);
-  experiments::ExperimentOverrides overrides{{}, f.seeds};
+  experiments::ExperimentOverrides overrides{
+      {}, f.seeds, f.tasks, f.sets, experiments::parse_param_flags(f.params)};
   if (f.steps > 0) overrides.steps = f.steps;
   auto plans = experiments::experiment_plans(spec, out, overrides);
   const std::string program = fs::read_symlink("/proc/self/exe").string();

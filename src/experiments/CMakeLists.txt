@@ -8,8 +8,8 @@ target_sources(lagea_experiments PRIVATE episode_card.cc episode_traces.cc event
                gnuplot.cc scalar_tags.cc tfrecord.cc)
 # the learning benchmark's report: statistics, tables, figures, Markdown and HTML
 target_sources(lagea_experiments PRIVATE report.cc report_aggregates.cc report_convergence.cc
-               report_document.cc report_figures.cc report_provenance.cc report_runs.cc report_scores.cc
-               report_stats.cc experiment_spec.cc)
+               report_document.cc report_figures.cc trajectory_strip.cc report_provenance.cc report_runs.cc report_scores.cc
+               report_stats.cc report_viewpoints.cc experiment_params.cc experiment_spec.cc)
 protobuf_generate_cpp(TENSORBOARD_SRCS TENSORBOARD_HDRS tensorboard.proto)
 target_sources(lagea_experiments PRIVATE ${TENSORBOARD_SRCS})
 target_include_directories(lagea_experiments PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

@@ -5,6 +5,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include "core/error.h"
@@ -16,9 +17,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kSpecKeys = {
-    "reproduces", "description", "tasks", "seeds", "variant", "steps", "sets", "methods", "arm"};
-const std::vector<std::string> kArmKeys = {"name", "method", "methods", "sets"};
+const std::vector<std::string> kSpecKeys = {"reproduces", "description", "tasks",    "seeds",
+                                            "variant",    "steps",       "sets",     "methods",
+                                            "arm",        "params",      "zero_shot"};
+const std::vector<std::string> kArmKeys = {"name", "method", "methods", "sets", "tasks", "variant"};
+const std::vector<std::string> kParamKeys = {"about", "default"};
+const std::vector<std::string> kZeroShotKeys = {"arm", "cameras"};
 
 // The spec being read, for messages that name the file and key.
 struct Reader {
@@ -55,12 +59,43 @@ struct Reader {
   }
   ExperimentArm arm(const toml::table& t) const {
     only_keys(t, kArmKeys, "an [[arm]]");
-    ExperimentArm a{text(t, "name"), list<std::string>(t, "methods"), list<std::string>(t, "sets")};
+    ExperimentArm a{text(t, "name"), list<std::string>(t, "methods"), list<std::string>(t, "sets"),
+                    list<std::string>(t, "tasks"), text(t, "variant")};
     if (t.contains("method")) a.methods.push_back(text(t, "method"));
     if (a.methods.empty()) fail("experiment {}: arm '{}' has no method", spec, a.name);
     return a;
   }
+  std::vector<ExperimentParam> params(const toml::table& t) const {
+    std::vector<ExperimentParam> out;
+    for (const auto& [key, value] : t) {
+      const toml::table* p = value.as_table();
+      if (!p) fail("experiment {}: params.{} must be a table (about, default)", spec, key.str());
+      only_keys(*p, kParamKeys, "a [params.NAME]");
+      ExperimentParam param{std::string(key.str()), text(*p, "about"), std::nullopt};
+      if (p->contains("default")) param.fallback = text(*p, "default");
+      if (param.about.empty()) fail("experiment {}: params.{} needs an `about`", spec, param.name);
+      out.push_back(param);
+    }
+    return out;
+  }
+  ZeroShotCameras zero_shot(const toml::table& t) const {
+    only_keys(t, kZeroShotKeys, "[zero_shot]");
+    ZeroShotCameras z{text(t, "arm"), list<std::string>(t, "cameras")};
+    if (z.arm.empty() || z.cameras.empty()) {
+      fail("experiment {}: [zero_shot] needs an `arm` and `cameras`", spec);
+    }
+    return z;
+  }
 };
+
+// Every `{NAME}` in a --set override is a declared parameter, every arm's or none.
+void check_references(const ExperimentSpec& s) {
+  std::vector<std::string> sets = s.sets;
+  for (const auto& a : s.arms) sets.insert(sets.end(), a.sets.begin(), a.sets.end());
+  std::map<std::string, std::string> placeholders;
+  for (const auto& p : s.params) placeholders[p.name] = "x";
+  expand_params(s.name, s.params, placeholders, sets);
+}
 
 void check_arms(const ExperimentSpec& s) {
   if (s.arms.empty()) fail("experiment {}: no `methods` and no [[arm]]", s.name);
@@ -73,6 +108,13 @@ void check_arms(const ExperimentSpec& s) {
       fail("experiment {}: arm name '{}' is not a directory name", s.name, a.name);
     }
     if (!names.insert(a.name).second) fail("experiment {}: two arms named '{}'", s.name, a.name);
+  }
+  if (s.zero_shot.arm.empty()) return;
+  auto trained = std::find_if(s.arms.begin(), s.arms.end(),
+                              [&](const ExperimentArm& a) { return a.name == s.zero_shot.arm; });
+  if (trained == s.arms.end() || trained->methods.size() != 1) {
+    fail("experiment {}: [zero_shot] arm '{}' must be an arm of one method", s.name,
+         s.zero_shot.arm);
   }
 }
 
@@ -104,9 +146,16 @@ ExperimentSpec parse_experiment(const std::string& content, const std::string& n
       s.arms.push_back(r.arm(*a.as_table()));
     }
   }
-  if (s.tasks.empty() || s.seeds.empty()) fail("experiment {}: needs tasks and seeds", name);
+  if (const toml::table* p = t["params"].as_table()) s.params = r.params(*p);
+  if (const toml::table* z = t["zero_shot"].as_table()) s.zero_shot = r.zero_shot(*z);
+  bool every_arm_has_tasks = std::all_of(s.arms.begin(), s.arms.end(),
+                                         [](const ExperimentArm& a) { return !a.tasks.empty(); });
+  if ((s.tasks.empty() && !every_arm_has_tasks) || s.seeds.empty()) {
+    fail("experiment {}: needs tasks (the spec's or every arm's) and seeds", name);
+  }
   if (s.steps < 1) fail("experiment {}: steps must be at least 1", name);
   check_arms(s);
+  check_references(s);
   return s;
 }
 
@@ -138,16 +187,26 @@ std::vector<SweepPlan> experiment_plans(const ExperimentSpec& spec, const fs::pa
   for (const auto& arm : spec.arms) {
     SweepPlan p;
     p.methods = arm.methods;
-    p.tasks = spec.tasks;
+    p.tasks = !o.tasks.empty() ? o.tasks : !arm.tasks.empty() ? arm.tasks : spec.tasks;
     p.seeds = o.seeds.empty() ? spec.seeds : o.seeds;
-    p.variant = spec.variant;
+    p.variant = arm.variant.empty() ? spec.variant : arm.variant;
     p.steps = o.steps.value_or(spec.steps);
     p.out = arm.name.empty() ? out : out / arm.name;
-    p.sets = spec.sets;
-    p.sets.insert(p.sets.end(), arm.sets.begin(), arm.sets.end());
+    std::vector<std::string> sets = spec.sets;
+    sets.insert(sets.end(), arm.sets.begin(), arm.sets.end());
+    p.sets = expand_params(spec.name, spec.params, o.params, sets);
+    p.sets.insert(p.sets.end(), o.sets.begin(), o.sets.end());
     plans.push_back(p);
   }
   return plans;
+}
+
+std::vector<const ExperimentParam*> required_params(const ExperimentSpec& spec) {
+  std::vector<const ExperimentParam*> out;
+  for (const auto& p : spec.params) {
+    if (!p.fallback) out.push_back(&p);
+  }
+  return out;
 }
 
 fs::path experiment_file(const fs::path& out) { return out / "experiment.toml"; }

@@ -10,6 +10,7 @@
 #include "experiments/report_document.h"
 #include "experiments/report_figures.h"
 #include "experiments/report_provenance.h"
+#include "experiments/report_viewpoints.h"
 #include "experiments/run_dir.h"
 
 namespace lagea::experiments {
@@ -89,14 +90,21 @@ std::vector<Block> profile_section(const Benchmark& b, const ReportOptions& o, R
 
 std::vector<Block> curves_section(const Benchmark& b, const ReportOptions& o, Rng& rng,
                                   const fs::path& figures) {
-  fs::path png = figures / "learning_curves.png";
-  draw_learning_curves(b.tasks, b.methods,
-                       learning_curves(b, Protocol::final_step, o.bootstrap, rng), png);
-  return {Heading{2, "Learning curves"},
-          Paragraph{"Per task and method: final-step evaluation success (eval.csv) at each "
-                    "evaluation step, the mean over the seeds evaluated there with the "
-                    "percentile bootstrap CI of that mean (seeds drawn with replacement)."},
-          Figure{png, "Learning curves per task, mean and 95 % CI band over seeds."}};
+  std::vector<Block> blocks = {
+      Heading{2, "Learning curves"},
+      Paragraph{"Per task and method: evaluation success (eval.csv: `success` at the episode's "
+                "final step, `success_any` at any step) at each evaluation step, the mean over "
+                "the seeds evaluated there with the percentile bootstrap CI of that mean (seeds "
+                "drawn with replacement). Final-step first, then any-step."}};
+  for (Protocol p : kProtocols) {
+    const bool any = p == Protocol::any_step;
+    fs::path png = figures / (any ? "learning_curves_any_step.png" : "learning_curves.png");
+    draw_learning_curves(b.tasks, b.methods, learning_curves(b, p, o.bootstrap, rng),
+                         any ? "any-step" : "final-step", png);
+    blocks.push_back(Figure{png, protocol_label(p) + ": learning curves per task, mean and 95 % "
+                                                     "CI band over seeds."});
+  }
+  return blocks;
 }
 
 std::vector<Block> convergence_section(const Benchmark& b, const ReportOptions& o) {
@@ -120,6 +128,7 @@ Document report_document(const Benchmark& b, const ReportOptions& o, const fs::p
   append(doc.blocks, provenance_section(b));
   doc.blocks.push_back(Heading{2, "Success per task"});
   append(doc.blocks, results_blocks(b));
+  append(doc.blocks, viewpoint_section(b));
   // the statistics and figures of no runs would be empty: a sweep reported while it runs
   if (any_of_runs(b, [](const ReportRun& r) { return r.outcome.finished; })) {
     append(doc.blocks, aggregate_section(b, o, rng, figures));
@@ -130,8 +139,12 @@ Document report_document(const Benchmark& b, const ReportOptions& o, const fs::p
   }
   if (any_of_runs(b, [](const ReportRun& r) { return !r.evals.step.empty(); })) {
     append(doc.blocks, curves_section(b, o, rng, figures));
+    append(doc.blocks, convergence_section(b, o));
+  } else {
+    doc.blocks.push_back(
+        Paragraph{"No run has evaluations (eval.csv) yet, or the runs come "
+                  "from a results.csv: no learning curves or convergence."});
   }
-  append(doc.blocks, convergence_section(b, o));
   return doc;
 }
 

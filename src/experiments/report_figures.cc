@@ -118,7 +118,8 @@ void draw_profiles(const std::vector<Profile>& profiles, const fs::path& png) {
 
 void draw_learning_curves(const std::vector<std::string>& tasks,
                           const std::vector<std::string>& methods,
-                          const std::vector<LearningCurve>& curves, const fs::path& png) {
+                          const std::vector<LearningCurve>& curves, const std::string& protocol,
+                          const fs::path& png) {
   const int columns_n = tasks.size() > 1 ? 2 : 1;
   const int rows = static_cast<int>((tasks.size() + columns_n - 1) / columns_n);
   std::string script = terminal(png, 1100, 60 + 360 * rows), panels;
@@ -138,10 +139,10 @@ void draw_learning_curves(const std::vector<std::string>& tasks,
                             : fmt::format("plot {}\n", fmt::join(items, ", "));
   }
   script += fmt::format(
-      "set multiplot layout {},{} title 'final-step eval success: mean over seeds, 95 % "
+      "set multiplot layout {},{} title '{} eval success: mean over seeds, 95 % "
       "bootstrap CI band'\nset yrange [-0.02:1.02]\nset xlabel 'env steps (thousands)'\n"
       "set ylabel 'success rate'\nset key top left\n",
-      rows, columns_n);
+      rows, columns_n, protocol);
   run_gnuplot(script + panels + "unset multiplot\n");
 }
 

@@ -18,10 +18,11 @@ void draw_improvements(const std::vector<Improvement>& improvements,
                        const std::vector<std::string>& methods, const std::filesystem::path& png);
 // Fraction of runs above each threshold, a curve and CI band per method.
 void draw_profiles(const std::vector<Profile>& profiles, const std::filesystem::path& png);
-// One panel per task: each method's mean success over seeds with its CI band.
+// One panel per task: each method's mean success over seeds with its CI band; `protocol` names
+// the success in the title ("final-step", "any-step").
 void draw_learning_curves(const std::vector<std::string>& tasks,
                           const std::vector<std::string>& methods,
-                          const std::vector<LearningCurve>& curves,
+                          const std::vector<LearningCurve>& curves, const std::string& protocol,
                           const std::filesystem::path& png);
 
 }  // namespace lagea::experiments

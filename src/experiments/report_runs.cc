@@ -67,15 +67,21 @@ ReportRun read_run(const SweepRun& r) {
   return run;
 }
 
-// Every arm's runs of the experiment in `dir`, each method labelled by its arm, and its variant;
-// arms not started yet (no sweep.json) are left out.
-std::vector<ReportRun> experiment_runs(const fs::path& dir, std::set<std::string>& variants) {
+// Every arm's runs of the experiment in `dir`, each method labelled by its arm; their variants
+// into `variants`, its zero-shot cameras into `b`. Arms not started yet (no sweep.json) are left
+// out.
+std::vector<ReportRun> experiment_runs(const fs::path& dir, std::set<std::string>& variants,
+                                       Benchmark& b) {
   ExperimentSpec spec = parse_experiment(read_file(experiment_file(dir)), dir.filename().string());
-  variants.insert(spec.variant);
+  if (!spec.zero_shot.arm.empty()) {
+    b.zero_shot_arm = spec.zero_shot.arm;  // one method per arm: its label is its name
+    b.zero_shot_cameras = spec.zero_shot.cameras;
+  }
   std::vector<ReportRun> runs;
   for (const auto& arm : spec.arms) {
     auto plan = load_plan(arm.name.empty() ? dir : dir / arm.name);
     if (!plan) continue;
+    variants.insert(plan->variant);
     for (auto& run : load_sweep(*plan).runs) {
       run.outcome.run.method = arm_label(arm, run.outcome.run.method);
       runs.push_back(std::move(run));
@@ -142,8 +148,16 @@ Benchmark load_benchmark(const std::vector<fs::path>& dirs) {
     b.runs.push_back(run);
   };
   for (const auto& dir : dirs) {
+    if (fs::is_regular_file(dir) && dir.extension() == ".csv") {
+      for (const auto& o : parse_sweep_csv(read_file(dir), dir.string())) {
+        ReportRun run{o, {}, {}};
+        run.provenance.method = o.run.method;
+        add(run);
+      }
+      continue;
+    }
     if (fs::exists(experiment_file(dir))) {
-      for (const auto& run : experiment_runs(dir, variants)) add(run);
+      for (const auto& run : experiment_runs(dir, variants, b)) add(run);
       continue;
     }
     if (auto plan = load_plan(dir)) {

@@ -45,13 +45,17 @@ struct Benchmark {
   std::string variant;         // "fixed", "random", or both joined when runs differ
   int64_t steps = 0;           // env steps per run (the largest, when runs differ)
   std::vector<ReportRun> runs;
+  // a viewpoint experiment's zero-shot cameras, `arm` its trained arm's label (none: "")
+  std::string zero_shot_arm;
+  std::vector<std::string> zero_shot_cameras;
 };
 
 // Every run of the sweep's plan, in its order.
 Benchmark load_sweep(const SweepPlan& plan);
 // Each directory is an experiment directory (experiment.toml: each arm's sweep, its runs labelled
 // by arm), a sweep directory (sweep.json: its plan's runs), a run directory (summary.json) or a
-// directory of run directories; methods and tasks in the order first met.
+// directory of run directories; or a results.csv file (a sweep's final numbers as committed:
+// no evaluations or provenance). Methods and tasks in the order first met.
 // Throws lagea::Error for a directory holding no run.
 Benchmark load_benchmark(const std::vector<std::filesystem::path>& dirs);
 

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/error.h"
 #include "experiments/run_config.h"
@@ -203,16 +204,46 @@ std::vector<SweepOutcome> collect_sweep(const SweepPlan& plan) {
   return out;
 }
 
+constexpr const char* kSweepCsvHeader =
+    "task,method,seed,finished,steps,eval_success,eval_success_any,best_eval_success,"
+    "first_solved_step,wall_s";
+
 std::string sweep_csv(const std::vector<SweepOutcome>& outcomes) {
-  std::string csv =
-      "task,method,seed,finished,steps,eval_success,eval_success_any,best_eval_success,"
-      "first_solved_step,wall_s\n";
+  std::string csv = std::string(kSweepCsvHeader) + "\n";
   for (const auto& o : outcomes) {
     csv += fmt::format("{},{},{},{},{},{},{},{},{},{:.1f}\n", o.run.task, o.run.method, o.run.seed,
                        int(o.finished), o.steps, o.success, o.success_any, o.best_success,
                        o.first_solved_step, o.wall_s);
   }
   return csv;
+}
+
+std::vector<SweepOutcome> parse_sweep_csv(const std::string& csv, const std::string& name) {
+  std::istringstream in(csv);
+  std::string line;
+  if (!std::getline(in, line) || line != kSweepCsvHeader) {
+    fail("{}: not a results.csv (expected the header '{}')", name, kSweepCsvHeader);
+  }
+  std::vector<SweepOutcome> out;
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    std::vector<std::string> f;
+    std::istringstream fields(line);
+    for (std::string v; std::getline(fields, v, ',');) f.push_back(v);
+    SweepOutcome o;
+    try {
+      if (f.size() != 10) throw std::invalid_argument("field count");
+      o.run = {f[0], f[1], std::stoll(f[2]), {}};
+      o.finished = f[3] == "1";
+      o.steps = std::stoll(f[4]), o.first_solved_step = std::stoll(f[8]);
+      o.success = std::stod(f[5]), o.success_any = std::stod(f[6]);
+      o.best_success = std::stod(f[7]), o.wall_s = std::stod(f[9]);
+    } catch (const std::exception&) {
+      fail("{} line {}: '{}' is not a results.csv row", name, number, line);
+    }
+    out.push_back(o);
+  }
+  return out;
 }
 
 }  // namespace lagea::experiments

@@ -66,5 +66,8 @@ std::vector<SweepOutcome> collect_sweep(const SweepPlan& plan);
 
 // results.csv: one row per run. (results.md and the full report come from report.h.)
 std::string sweep_csv(const std::vector<SweepOutcome>& outcomes);
+// The rows of a results.csv back (its header checked; `dir` of each run left empty); throws
+// lagea::Error naming `name` and the line for a malformed one.
+std::vector<SweepOutcome> parse_sweep_csv(const std::string& csv, const std::string& name);
 
 }  // namespace lagea::experiments

@@ -95,3 +95,17 @@ add_test(NAME cli.ExperimentRunsEachArmAsASweepAndReportsThemByArm
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/experiment_test.sh $<TARGET_FILE:lagea>
                  ${CMAKE_BINARY_DIR}/test-tmp/experiment_test)
 set_tests_properties(cli.ExperimentRunsEachArmAsASweepAndReportsThemByArm PROPERTIES TIMEOUT 300)
+
+# Every spec in experiments/ end to end at a tiny budget (one task, one seed, 200 steps), the
+# external-model specs refused without their parameters and then run against a loopback
+# OpenAI-compatible server; each experiment's report is built and checked.
+add_test(NAME cli.EverySpecRunsEndToEndAtATinyBudgetAndIsReported
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/every_spec_test.sh $<TARGET_FILE:lagea>
+                 ${CMAKE_SOURCE_DIR}/experiments ${CMAKE_BINARY_DIR}/test-tmp/every_spec_test)
+set_tests_properties(cli.EverySpecRunsEndToEndAtATinyBudgetAndIsReported PROPERTIES TIMEOUT 300)
+
+# The README's learning-benchmark tables are `lagea report` of the committed results CSV.
+add_test(NAME cli.ReadmeResultsAreTheReportOfTheCommittedCsv
+         COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/readme_results.sh --check)
+set_tests_properties(cli.ReadmeResultsAreTheReportOfTheCommittedCsv
+                     PROPERTIES ENVIRONMENT LAGEA=$<TARGET_FILE:lagea>)

@@ -4,6 +4,7 @@
 
 #include "experiments/report.h"
 #include "experiments/report_scores.h"
+#include "experiments/report_viewpoints.h"
 #include "experiments/run_dir.h"
 #include "experiments/sweep_plan_file.h"
 #include "sweep_fixtures.h"
@@ -17,16 +18,71 @@ namespace fs = std::filesystem;
 // tasks, --set overrides), so a spec is tested the moment it is added.
 TEST(ExperimentSpec, EveryRepositorySpecIsAValidSweepOfEachArm) {
   auto specs = list_experiments(LAGEA_EXPERIMENTS_DIR);
-  ASSERT_GE(specs.size(), 5u);
+  ASSERT_GE(specs.size(), 9u);
   for (const auto& spec : specs) {
     EXPECT_FALSE(spec.reproduces.empty()) << spec.name;
     EXPECT_FALSE(spec.description.empty()) << spec.name;
-    for (SweepPlan p : experiment_plans(spec, "/tmp/x", {})) {
+    ExperimentOverrides endpoints;  // an external model's parameter: a server URL
+    for (const auto* p : required_params(spec)) endpoints.params[p->name] = "http://127.0.0.1:1/v1";
+    for (SweepPlan p : experiment_plans(spec, "/tmp/x", endpoints)) {
       p.program = "/bin/true";
       EXPECT_NO_THROW(check_sweep_plan(p)) << spec.name << " " << p.out;
     }
   }
   EXPECT_EQ(find_experiment(LAGEA_EXPERIMENTS_DIR, "mt10").tasks.size(), 10u);
+  EXPECT_EQ(find_experiment(LAGEA_EXPERIMENTS_DIR, "viewpoints").zero_shot.arm, "corner2");
+}
+
+constexpr const char* kWithParams = R"(
+reproduces = "a test of parameters"
+description = "one external model"
+tasks = ["reach"]
+seeds = [1]
+steps = 1000
+sets = ["feedback.model={model}"]
+[params.server]
+about = "a chat server's base URL"
+[params.model]
+about = "its model name"
+default = "Qwen2.5-VL-3B-Instruct"
+[[arm]]
+name = "vlm"
+method = "lagea"
+sets = ["feedback.vlm=openai:{server}"]
+tasks = ["push", "door-open"]
+variant = "random"
+)";
+
+// A parameter without a default must be given; given ones fill `{NAME}` in the spec's and the
+// arm's overrides, the rest take their defaults; unknown names are refused with the nearest.
+TEST(ExperimentSpec, ParametersFillTheOverridesAndAMissingOneIsRefusedNamingIt) {
+  ExperimentSpec s = parse_experiment(kWithParams, "p");
+  ASSERT_EQ(required_params(s).size(), 1u);
+  EXPECT_EQ(required_params(s)[0]->name, "server");
+  EXPECT_NE(error_of([&] {
+              experiment_plans(s, "out", {});
+            }).find("experiment p needs --param server=VALUE: a chat server's base URL"),
+            std::string::npos);
+  ExperimentOverrides o;
+  o.params = parse_param_flags({"server=http://h:1/v1"});
+  o.sets = {"sac.hidden=32"};
+  auto plans = experiment_plans(s, "out", o);
+  EXPECT_EQ(plans[0].sets,
+            (std::vector<std::string>{"feedback.model=Qwen2.5-VL-3B-Instruct",
+                                      "feedback.vlm=openai:http://h:1/v1", "sac.hidden=32"}));
+  EXPECT_EQ(plans[0].tasks, (std::vector<std::string>{"push", "door-open"}));  // the arm's own
+  EXPECT_EQ(plans[0].variant, "random");
+  o.tasks = {"reach"};
+  EXPECT_EQ(experiment_plans(s, "out", o)[0].tasks, (std::vector<std::string>{"reach"}));
+  o.params["sever"] = "x";
+  EXPECT_NE(error_of([&] { experiment_plans(s, "out", o); }).find("did you mean 'server'"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { parse_param_flags({"server"}); }).find("not NAME=VALUE"),
+            std::string::npos);
+  std::string undeclared = kWithParams;
+  undeclared.replace(undeclared.find("{model}"), 7, "{modle}");
+  EXPECT_NE(error_of([&] { parse_experiment(undeclared, "p"); }).find("'{modle}'"),
+            std::string::npos);
 }
 
 constexpr const char* kTwoArms = R"(
@@ -111,6 +167,50 @@ TEST(ExperimentSpec, ReportLabelsEachArmsRuns) {
   std::string md = results_markdown(b);
   EXPECT_NE(md.find("| Task | full | uniform:lagea | uniform:sac |"), std::string::npos) << md;
   EXPECT_NE(md.find("| reach | 100.0 (0.0) | 100.0 (0.0) | 0.0 (0.0) |"), std::string::npos) << md;
+}
+
+constexpr const char* kViewpoints = R"(
+reproduces = "a viewpoint table"
+description = "two cameras"
+tasks = ["reach"]
+seeds = [1, 2]
+steps = 1000
+[[arm]]
+name = "corner2"
+method = "lagea"
+[[arm]]
+name = "topview"
+method = "lagea"
+sets = ["frames.camera=topview"]
+[zero_shot]
+arm = "corner2"
+cameras = ["topview", "corner"]
+)";
+
+// A viewpoint experiment's report has the zero-shot table: the trained arm's scores under each
+// held-out camera (the same episodes), and says why.
+TEST(ExperimentSpec, ViewpointReportHasTheZeroShotTableOfTheTrainedArm) {
+  fs::path out = fresh_dir("lagea_experiment_viewpoints");
+  write_file_atomic(experiment_file(out), kViewpoints);
+  for (SweepPlan p : experiment_plans(parse_experiment(kViewpoints, "v"), out, {})) {
+    p.program = "/bin/true";
+    save_or_check_plan(p);
+    for (const auto& r : sweep_runs(p)) write_summary(r.dir, p.out.filename() == "corner2");
+  }
+  Benchmark b = load_benchmark({out});
+  EXPECT_EQ(b.zero_shot_arm, "corner2");
+  std::string md = to_markdown(Document{viewpoint_section(b)}, out);
+  EXPECT_NE(md.find("| Task | corner2 (trained) | topview (zero-shot) | corner (zero-shot) |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| reach | 100.0 (0.0) | 100.0 (0.0) | 100.0 (0.0) |"), std::string::npos);
+  EXPECT_NE(md.find("never on pixels"), std::string::npos);
+  EXPECT_TRUE(viewpoint_section(Benchmark{}).empty());  // not a viewpoint experiment
+  EXPECT_NE(error_of([] {
+              std::string bad = kViewpoints;
+              parse_experiment(bad.replace(bad.find("arm = \"corner2\""), 15, "arm = \"c\""), "v");
+            }).find("[zero_shot] arm 'c'"),
+            std::string::npos);
 }
 
 }  // namespace

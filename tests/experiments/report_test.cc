@@ -109,7 +109,8 @@ TEST(Report, WritesStatisticsConvergenceAndProvenance) {
       << md;
   EXPECT_TRUE(has(md, "| sac | none (the method takes none) | none (no frames) | none | 500 |"))
       << md;
-  for (const char* figure : {"aggregates", "improvement", "profiles", "learning_curves"}) {
+  for (const char* figure :
+       {"aggregates", "improvement", "profiles", "learning_curves", "learning_curves_any_step"}) {
     fs::path png = out / "figures" / (std::string(figure) + ".png");
     EXPECT_TRUE(fs::file_size(png) > 1000) << png;
     EXPECT_TRUE(has(md, fmt::format("](figures/{}.png)", figure))) << md;
@@ -121,7 +122,7 @@ TEST(Report, WritesStatisticsConvergenceAndProvenance) {
        at = html.find("data:image/png;base64,", at + 1)) {
     ++images;
   }
-  EXPECT_EQ(images, 4u);
+  EXPECT_EQ(images, 5u);
   EXPECT_FALSE(has(html, "src=\"figures/"));
   EXPECT_FALSE(has(html, "src=\"http"));
   EXPECT_FALSE(has(html, "<link"));
@@ -149,6 +150,26 @@ TEST(Report, OfASweepWithNoRunFinishedYetHasItsTablesOnly) {
   EXPECT_TRUE(has(md, "0 of 8 runs finished")) << md;
   EXPECT_TRUE(has(md, "No run has finished yet")) << md;
   EXPECT_FALSE(has(md, "![")) << md;
+}
+
+// A committed results.csv (a sweep's final numbers) is read back as its runs: the same tables
+// as from the run directories, no curves or convergence; a file that is no results.csv is
+// refused naming it.
+TEST(Report, ReadsAResultsCsvAsItsRuns) {
+  Benchmark from_dirs = load_benchmark({fixture_runs()});
+  std::vector<SweepOutcome> outcomes;
+  for (const auto& r : from_dirs.runs) outcomes.push_back(r.outcome);
+  fs::path csv = fresh_dir("lagea_report_csv") / "results.csv";
+  write_file_atomic(csv, sweep_csv(outcomes));
+  Benchmark b = load_benchmark({csv});
+  EXPECT_EQ(results_markdown(b), results_markdown(from_dirs));
+  std::string md = read_file(write_report(b, {}, csv.parent_path() / "report").markdown);
+  EXPECT_TRUE(has(md, "no learning curves or convergence")) << md;
+  EXPECT_TRUE(has(md, "| lagea | 4 | 100.0 [")) << md;
+  write_file_atomic(csv, "task,method\nreach,sac\n");
+  EXPECT_TRUE(has(error_of([&] { load_benchmark({csv}); }), "not a results.csv"));
+  write_file_atomic(csv, sweep_csv(outcomes) + "reach,sac,x,1,5,0,0,0,-1,1.0\n");
+  EXPECT_TRUE(has(error_of([&] { load_benchmark({csv}); }), "line 10"));
 }
 
 TEST(Report, RefusesADirectoryWithoutRuns) {
