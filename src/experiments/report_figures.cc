@@ -138,9 +138,11 @@ void draw_learning_curves(const std::vector<std::string>& tasks,
                               "notitle\nunset label 1\n"
                             : fmt::format("plot {}\n", fmt::join(items, ", "));
   }
+  // x from 0: training starts there, and a single evaluation would give a degenerate range
   script += fmt::format(
       "set multiplot layout {},{} title '{} eval success: mean over seeds, 95 % "
-      "bootstrap CI band'\nset yrange [-0.02:1.02]\nset xlabel 'env steps (thousands)'\n"
+      "bootstrap CI band'\nset yrange [-0.02:1.02]\nset xrange [0:*]\nset xlabel 'env steps "
+      "(thousands)'\n"
       "set ylabel 'success rate'\nset key top left\n",
       rows, columns_n, protocol);
   run_gnuplot(script + panels + "unset multiplot\n");

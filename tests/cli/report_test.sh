@@ -3,7 +3,8 @@
 # (all warm-up, evaluated every 100), then the report of its directory. Checks that the sweep's
 # results.md is the report's table part, that every section is there with the runs' provenance
 # (lagea's feedback from the built-in critic, the machine), the convergence table has a row per
-# run with its six evaluations, and that report.html carries its four figures inside it.
+# run with its six evaluations, and that report.html carries its five figures inside it (the
+# learning curves twice: final-step and any-step success).
 set -eu
 lagea=$1
 dir=$2
@@ -38,9 +39,9 @@ for method in ["sac", "lagea"]:
     for seed in ["1", "2"]:
         assert f"| reach | {method} | {seed} | 6 | " in md, (method, seed)
 assert "| P(row > column) | sac | lagea |" in md, md
-assert html.count("data:image/png;base64,") == 4 and 'src="figures/' not in html
+assert html.count("data:image/png;base64,") == 5 and 'src="figures/' not in html
 PY
-for f in aggregates improvement profiles learning_curves; do
+for f in aggregates improvement profiles learning_curves learning_curves_any_step; do
   test -s "$dir/report/figures/$f.png"
 done
 echo "report test passed: $dir/report/report.html"

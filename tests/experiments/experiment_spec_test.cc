@@ -149,17 +149,25 @@ TEST(ExperimentSpec, RefusesABadSpecNamingWhatIsWrong) {
       std::string::npos);
 }
 
+// An experiment directory as `lagea experiment run` leaves it: the spec, each arm's plan, and a
+// finished run of every (task, method, seed) with the final success `success(plan, run)`.
+template <typename Success>
+void write_experiment(const fs::path& out, const std::string& spec, Success success) {
+  write_file_atomic(experiment_file(out), spec);
+  for (SweepPlan p : experiment_plans(parse_experiment(spec, out.filename().string()), out, {})) {
+    p.program = "/bin/true";
+    save_or_check_plan(p);
+    for (const auto& r : sweep_runs(p)) write_summary(r.dir, success(p, r));
+  }
+}
+
 // An experiment directory's report shows each arm's runs under the arm's label, and knows the
 // method each ran.
 TEST(ExperimentSpec, ReportLabelsEachArmsRuns) {
   fs::path out = fresh_dir("lagea_experiment_report");
-  ExperimentSpec s = parse_experiment(kTwoArms, "two");
-  write_file_atomic(experiment_file(out), kTwoArms);
-  for (SweepPlan p : experiment_plans(s, out, {})) {
-    p.program = "/bin/true";
-    save_or_check_plan(p);
-    for (const auto& r : sweep_runs(p)) write_summary(r.dir, r.method == "sac" ? 0 : 1);
-  }
+  write_experiment(out, kTwoArms, [](const SweepPlan&, const SweepRun& r) {
+    return r.method == "sac" ? 0.0 : 1.0;
+  });
   Benchmark b = load_benchmark({out});
   EXPECT_EQ(b.methods, (std::vector<std::string>{"full", "uniform:lagea", "uniform:sac"}));
   ASSERT_EQ(b.runs.size(), 6u);
@@ -191,12 +199,9 @@ cameras = ["topview", "corner"]
 // held-out camera (the same episodes), and says why.
 TEST(ExperimentSpec, ViewpointReportHasTheZeroShotTableOfTheTrainedArm) {
   fs::path out = fresh_dir("lagea_experiment_viewpoints");
-  write_file_atomic(experiment_file(out), kViewpoints);
-  for (SweepPlan p : experiment_plans(parse_experiment(kViewpoints, "v"), out, {})) {
-    p.program = "/bin/true";
-    save_or_check_plan(p);
-    for (const auto& r : sweep_runs(p)) write_summary(r.dir, p.out.filename() == "corner2");
-  }
+  write_experiment(out, kViewpoints, [](const SweepPlan& p, const SweepRun&) {
+    return p.out.filename() == "corner2" ? 1.0 : 0.0;
+  });
   Benchmark b = load_benchmark({out});
   EXPECT_EQ(b.zero_shot_arm, "corner2");
   std::string md = to_markdown(Document{viewpoint_section(b)}, out);
