@@ -96,7 +96,7 @@ add_test(NAME cli.ExperimentRunsEachArmAsASweepAndReportsThemByArm
                  ${CMAKE_BINARY_DIR}/test-tmp/experiment_test)
 set_tests_properties(cli.ExperimentRunsEachArmAsASweepAndReportsThemByArm PROPERTIES TIMEOUT 300)
 
-# Every spec in experiments/ end to end at a tiny budget (one task, one seed, 200 steps), the
+# Every spec in experiments/ end to end at a tiny budget (one task, one seed, 150 steps), the
 # external-model specs refused without their parameters and then run against a loopback
 # OpenAI-compatible server; each experiment's report is built and checked.
 add_test(NAME cli.EverySpecRunsEndToEndAtATinyBudgetAndIsReported

@@ -1,6 +1,6 @@
 #!/bin/sh
 # Every spec in experiments/ end to end at a tiny budget: one seed, one task (the spec's first),
-# 200 steps, tiny networks. A spec that needs external models is first refused without its
+# 150 steps, tiny networks. A spec that needs external models is first refused without its
 # parameters, naming one; then it runs with every parameter pointing at a loopback
 # OpenAI-compatible server (fake_openai_server.py: reflections under the request's own schema,
 # embeddings), which sees each arm's model; on fetch-reach, whose 50-step episodes end within
@@ -31,7 +31,7 @@ print(tasks[0] if sys.argv[2] == "task" else " ".join(needs))
 PY
 }
 
-tiny="--set eval.every=200 --set eval.episodes_random=1 --set train.warmup=100 --set frames.size=16
+tiny="--set eval.every=150 --set eval.episodes_random=1 --set train.warmup=100 --set frames.size=16
   --set image_encoder.pixels.preprocess.size=8 --set text_encoder.hash.dim=192 --set sac.hidden=32
   --set sac.batch_size=32 --set replay.capacity=4000 --set shaping.heads.hidden=32
   --set shaping.heads.out=16 --set shaping.ranking.store_capacity=2000
@@ -44,7 +44,7 @@ for name in $names; do
   [ -z "$params" ] || task=fetch-reach
   out="$dir/$name"
   # shellcheck disable=SC2086
-  set -- experiment run "$name" --steps 200 --seeds 1 --tasks "$task" --jobs 2 --out "$out" $tiny
+  set -- experiment run "$name" --steps 150 --seeds 1 --tasks "$task" --jobs 2 --out "$out" $tiny
   if [ -n "$params" ]; then
     if "$lagea" "$@" >"$dir/$name.refused.log" 2>&1; then echo "$name ran without --param"; exit 1; fi
     grep -q "experiment $name needs --param .*=VALUE" "$dir/$name.refused.log"
@@ -66,6 +66,9 @@ for model in Qwen2.5-VL-3B-Instruct SmolVLM2-2.2B-Instruct InternVL2-2B Open-Qwe
   grep -q "$model" "$dir/vlm-backbones/report/report.md"
 done
 grep -q "/embeddings" "$dir/models.log"
+# and their reflections reached the runs, each saying which server and model wrote it
+grep -q '"source":"openai:'"$url"'","model":"SmolVLM2-2.2B-Instruct"' \
+  "$dir/vlm-backbones/smolvlm2/fetch-reach__lagea__1/feedback.jsonl"
 grep -q "| gpt2 | .*openai:$url" "$dir/text-encoders/report/report.md"
 # the viewpoint report: one arm per camera, the zero-shot table, and why
 md=$dir/viewpoints/report/report.md

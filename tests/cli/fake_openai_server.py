@@ -11,11 +11,15 @@ from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 
 
 def reflection(schema):
+    """A failure where the schema allows one (the observed outcome, when it names it)."""
     p = schema["properties"]
+    outcomes = p["outcome"]["enum"]
+    outcome = "failure" if "failure" in outcomes else outcomes[0]
     codes = p["primary_error"]["properties"]["code"]["enum"]
+    code = "drift_from_goal" if outcome == "failure" and "drift_from_goal" in codes else codes[0]
     frames = p["key_frame_indices"]
-    return {"task": p["task"]["enum"][0], "outcome": p["outcome"]["enum"][0],
-            "primary_error": {"code": codes[0], "explanation": "The gripper missed the target."},
+    return {"task": p["task"]["enum"][0], "outcome": outcome,
+            "primary_error": {"code": code, "explanation": "The gripper missed the target."},
             "secondary_factors": [], "key_frame_indices": [0] * max(1, frames["minItems"]),
             "suggested_fix": "Move the gripper to the target first.", "confidence": 0.5,
             "summary": "The arm moved but did not reach the target."}
