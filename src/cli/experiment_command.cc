@@ -4,6 +4,7 @@
 #include "cli/command.h"
 #include "cli/sweep_launch.h"
 #include "core/error.h"
+#include "core/files.h"
 #include "experiments/experiment_spec.h"
 #include "experiments/run_dir.h"
 
@@ -77,14 +78,14 @@ nlohmann::json list(const ExperimentFlags& f) {
 // The spec file's text kept in the experiment directory; a directory made by another version
 // of the spec is refused (its arms could be others).
 void save_or_check_spec(const fs::path& specs, const std::string& name, const fs::path& out) {
-  std::string text = experiments::read_file(fs::path(specs) / (name + ".toml"));
+  std::string text = read_file(fs::path(specs) / (name + ".toml"));
   fs::path saved = experiments::experiment_file(out);
-  if (fs::exists(saved) && experiments::read_file(saved) != text) {
+  if (fs::exists(saved) && read_file(saved) != text) {
     fail("experiment {}: '{}' was made by another version of its spec; use another --out", name,
          out.string());
   }
   fs::create_directories(out);
-  experiments::write_file_atomic(saved, text);
+  write_file_atomic(saved, text);
 }
 
 nlohmann::json run(const ExperimentFlags& f) {

@@ -25,19 +25,13 @@ std::vector<std::string> fit_tasks(const std::string& name) {
 }
 
 void print_summary(const encoders::FitReport& r, const std::string& out) {
-  double fitted_rho = 0, fitted_auc = 0, pixels_rho = 0, pixels_auc = 0;
-  for (const auto& s : r.probe) {
-    fitted_rho += s.fitted.spearman / r.probe.size();
-    fitted_auc += s.fitted.auc / r.probe.size();
-    pixels_rho += s.pixels.spearman / r.probe.size();
-    pixels_auc += s.pixels.auc / r.probe.size();
-  }
+  const encoders::ProbeMeans m = encoders::mean_probe(r.metadata.at("probe"));
   fmt::print(
       "mean over {} task(s), held-out seeds: fitted spearman {:.3f} auc {:.3f}; pixels spearman "
       "{:.3f} auc {:.3f}\nrender {:.0f} s, fit {:.0f} s, probe {:.0f} s\nwrote {} and {}.json "
       "(use it: --image-encoder fitted:{})\n",
-      r.probe.size(), fitted_rho, fitted_auc, pixels_rho, pixels_auc, r.render_s, r.fit_s,
-      r.probe_s, out, out, out);
+      r.probe.size(), m.fitted_spearman, m.fitted_auc, m.pixels_spearman, m.pixels_auc, r.render_s,
+      r.fit_s, r.probe_s, out, out, out);
 }
 
 }  // namespace

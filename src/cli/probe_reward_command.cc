@@ -5,6 +5,7 @@
 #include "cli/command.h"
 #include "cli/env_options.h"
 #include "core/error.h"
+#include "core/files.h"
 #include "experiments/reward_probe.h"
 #include "experiments/reward_probe_report.h"
 #include "experiments/run_dir.h"
@@ -62,7 +63,7 @@ void add_options(CLI::App& sub, ProbeRewardOptions& o) {
 
 // "lagea probe-reward --task all ...": the report says what made it.
 std::string command_line() {
-  std::string text = experiments::read_file("/proc/self/cmdline"), out = "lagea";
+  std::string text = read_file("/proc/self/cmdline"), out = "lagea";
   size_t end = text.find('\0');  // skip the program's own path
   while (end != std::string::npos && end + 1 < text.size()) {
     size_t next = text.find('\0', end + 1);
@@ -122,8 +123,8 @@ Command probe_reward_command() {
             std::string summary =
                 tasks.size() > 1 ? experiments::probe_summary_markdown(results) : "";
             fs::create_directories(o->out);
-            experiments::write_file_atomic(o->out / "report.md", report + summary);
-            experiments::write_file_atomic(o->out / "report.json", json.dump(2) + "\n");
+            write_file_atomic(o->out / "report.md", report + summary);
+            write_file_atomic(o->out / "report.json", json.dump(2) + "\n");
           }
           if (tasks.size() > 1) fmt::print("{}", experiments::probe_summary_markdown(results));
           fmt::print("wrote {} and {}\n", (o->out / "report.md").string(),

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "experiments/report.h"
 #include "experiments/run_dir.h"
 #include "experiments/sweep_plan_file.h"
@@ -61,8 +62,8 @@ nlohmann::json write_results(const SweepPlan& p, bool stopped) {
   std::vector<experiments::SweepOutcome> outcomes;
   for (const auto& r : bench.runs) outcomes.push_back(r.outcome);
   auto md = experiments::results_markdown(bench);
-  experiments::write_file_atomic(p.out / "results.md", md);
-  experiments::write_file_atomic(p.out / "results.csv", experiments::sweep_csv(outcomes));
+  write_file_atomic(p.out / "results.md", md);
+  write_file_atomic(p.out / "results.csv", experiments::sweep_csv(outcomes));
   fmt::print("\n{}\nwrote {} and {}\n", md, (p.out / "results.md").string(),
              (p.out / "results.csv").string());
   return {{"out", p.out.string()}, {"runs", outcomes.size()}, {"interrupted", stopped}};

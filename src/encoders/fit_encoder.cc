@@ -10,6 +10,7 @@
 #include "core/build_info.h"
 #include "core/config.h"
 #include "core/error.h"
+#include "core/files.h"
 #include "core/rng.h"
 #include "encoders/fitted_network.h"
 #include "encoders/text_encoder.h"
@@ -333,13 +334,6 @@ nlohmann::json metadata(const FitConfig& c, const std::vector<std::string>& task
           {"commit", build_commit()}};
 }
 
-void write_text(const fs::path& path, const std::string& text) {
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) fail("fit-encoder: cannot write '{}': {}", path.string(), std::strerror(errno));
-  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  if (std::fclose(f) != 0 || !ok) fail("fit-encoder: writing '{}' failed", path.string());
-}
-
 // The module with its metadata inside, and the metadata beside it (`out`.json), each written to a
 // temporary name first so that an interrupted fit never leaves a half-written file.
 void save(torch::jit::Module& network, const nlohmann::json& meta, const fs::path& out) {
@@ -352,8 +346,7 @@ void save(torch::jit::Module& network, const nlohmann::json& meta, const fs::pat
          std::string(e.what()).substr(0, std::string(e.what()).find('\n')));
   }
   fs::rename(tmp, out);
-  write_text(tmp, text);
-  fs::rename(tmp, out.string() + ".json");
+  write_file_atomic(out.string() + ".json", text);
 }
 
 std::vector<FitTaskScore> probe_fitted(const FitConfig& c, const std::vector<std::string>& tasks,
@@ -403,6 +396,18 @@ FitReport fit_encoder(const FitConfig& config, const std::vector<std::string>& n
   report.metadata = metadata(config, tasks, report);
   save(fitter.network(), report.metadata, out);
   return report;
+}
+
+ProbeMeans mean_probe(const nlohmann::json& probe) {
+  ProbeMeans m;
+  const double n = static_cast<double>(probe.size());
+  for (const auto& t : probe) {
+    m.fitted_spearman += t.at("fitted").at("spearman").get<double>() / n;
+    m.fitted_auc += t.at("fitted").at("auc").get<double>() / n;
+    m.pixels_spearman += t.at("pixels").at("spearman").get<double>() / n;
+    m.pixels_auc += t.at("pixels").at("auc").get<double>() / n;
+  }
+  return m;
 }
 
 }  // namespace lagea::encoders

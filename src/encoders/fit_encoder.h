@@ -96,6 +96,12 @@ struct FitReport {
 FitReport fit_encoder(const FitConfig& config, const std::vector<std::string>& tasks,
                       const std::filesystem::path& out, std::FILE* log);
 
+// Means over the tasks of a fit's held-out probe: its metadata's "probe" array.
+struct ProbeMeans {
+  double fitted_spearman = 0, fitted_auc = 0, pixels_spearman = 0, pixels_auc = 0;
+};
+ProbeMeans mean_probe(const nlohmann::json& probe);
+
 // The name of the metadata inside a fitted module (torch::jit::ExtraFilesMap).
 inline constexpr const char* kFittedMetadataName = "lagea_fitted_encoder.json";
 

@@ -100,14 +100,10 @@ struct FittedInfo {
 std::string probe_summary(const nlohmann::json& meta) {
   const auto& probe = meta.at("probe");
   if (probe.empty()) return "not probed";
-  double spearman = 0, auc = 0;
-  for (const auto& t : probe) {
-    spearman += t.at("fitted").at("spearman").get<double>() / probe.size();
-    auc += t.at("fitted").at("auc").get<double>() / probe.size();
-  }
+  const ProbeMeans m = mean_probe(probe);
   return fmt::format("held-out seeds {}..{}: spearman {:.3f}, auc {:.3f}",
                      meta.at("probe_seeds").at(0).get<int64_t>(),
-                     meta.at("probe_seeds").at(1).get<int64_t>(), spearman, auc);
+                     meta.at("probe_seeds").at(1).get<int64_t>(), m.fitted_spearman, m.fitted_auc);
 }
 
 // The fitted module's metadata; throws lagea::Error when the file is no fitted encoder.

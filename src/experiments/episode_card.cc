@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "experiments/episode_traces.h"
 #include "experiments/gnuplot.h"
 #include "experiments/run_config.h"

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "experiments/run_dir.h"
 #include "net/base64.h"
 

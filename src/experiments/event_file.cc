@@ -11,6 +11,7 @@
 #include <ctime>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "experiments/run_dir.h"
 #include "experiments/tfrecord.h"
 #include "tensorboard.pb.h"

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "core/nearest.h"
 #include "experiments/run_dir.h"
 

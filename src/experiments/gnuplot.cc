@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "experiments/run_dir.h"
 #include "experiments/subprocess.h"
 

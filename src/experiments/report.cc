@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "core/files.h"
 #include "experiments/report_aggregates.h"
 #include "experiments/report_convergence.h"
 #include "experiments/report_document.h"

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "experiments/experiment_spec.h"
 #include "experiments/run_config.h"
 #include "experiments/run_dir.h"

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/files.h"
 
 namespace lagea::experiments {
 
@@ -22,25 +23,6 @@ namespace fs = std::filesystem;
 std::string default_run_name(const std::string& task, const std::string& method, int64_t seed) {
   std::time_t now = std::time(nullptr);
   return fmt::format("{}__{}__{}__{:%Y%m%d-%H%M%S}", task, method, seed, fmt::localtime(now));
-}
-
-void write_file_atomic(const fs::path& path, const std::string& text) {
-  fs::path tmp = path;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out.flush()) fail("cannot write '{}'", tmp.string());
-  }
-  fs::rename(tmp, path);
-}
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail("cannot read '{}'", path.string());
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
 }
 
 RunDirLock::RunDirLock(const RunDir& dir) {

@@ -59,10 +59,6 @@ bool run_dir_in_use(const RunDir& dir);
 // "runs/<task>__<method>__<seed>__<YYYYmmdd-HHMMSS>", the CleanRL naming.
 std::string default_run_name(const std::string& task, const std::string& method, int64_t seed);
 
-// Writes `text` to `path` atomically (temp file + rename).
-void write_file_atomic(const std::filesystem::path& path, const std::string& text);
-std::string read_file(const std::filesystem::path& path);
-
 // Cuts the file at `path` back to its first `lines` lines (what a checkpoint recorded: lines,
 // not bytes, so that a checkpoint does not depend on how wide a logged clock value was).
 // Returns false, changing nothing, when it has fewer lines or does not exist.

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "experiments/run_dir.h"
 #include "experiments/subprocess.h"
 #include "experiments/sweep_plan_file.h"

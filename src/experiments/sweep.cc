@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "experiments/run_config.h"
 #include "experiments/run_dir.h"
 #include "experiments/stop_signals.h"

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "experiments/run_dir.h"
 
 namespace lagea::experiments {

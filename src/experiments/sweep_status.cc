@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 
+#include "core/files.h"
 #include "experiments/run_dir.h"
 #include "experiments/slurm.h"
 #include "experiments/subprocess.h"

@@ -3,6 +3,7 @@
 #include <array>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "experiments/run_dir.h"
 
 namespace lagea::experiments {

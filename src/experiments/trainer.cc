@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "core/rng_streams.h"
 #include "experiments/agents.h"
 #include "experiments/episode_card.h"

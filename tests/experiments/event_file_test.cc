@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "experiments/run_dir.h"
 #include "experiments/scalar_tags.h"
 #include "experiments/tfrecord.h"

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/files.h"
 #include "experiments/report.h"
 #include "experiments/report_scores.h"
 #include "experiments/report_viewpoints.h"

@@ -15,6 +15,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "encoders/image_encoder.h"
 #include "experiments/feedback_channel.h"
 #include "experiments/frame_encoder.h"

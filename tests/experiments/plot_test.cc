@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "experiments/run_config.h"
 #include "render/image.h"
 

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "core/files.h"
 #include "experiments/run_dir.h"
 #include "experiments/sweep_plan_file.h"
 #include "sweep_fixtures.h"

@@ -6,6 +6,7 @@
 
 #include "core/config.h"
 #include "core/error.h"
+#include "core/files.h"
 #include "experiments/launch.h"
 #include "experiments/run_dir.h"
 

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <thread>
 
+#include "core/files.h"
 #include "experiments/run_dir.h"
 #include "experiments/stop_signals.h"
 #include "experiments/subprocess.h"

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "experiments/report.h"
 #include "experiments/run_dir.h"
 #include "sweep_fixtures.h"

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "experiments/launch.h"
 #include "experiments/stage_clock.h"
 #include "point_mass.h"
