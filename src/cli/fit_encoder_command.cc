@@ -17,13 +17,6 @@ struct FitOptions {
   int threads = 2;                // the fit has both cores to itself
 };
 
-// T, a family's name (all of its tasks, one encoder), or all (every registered task).
-std::vector<std::string> fit_tasks(const std::string& name) {
-  if (name == "all") return tasks::task_names();
-  if (const tasks::Family* f = tasks::find_family(name)) return f->task_names();
-  return {tasks::resolve_task_name(name).task};
-}
-
 void print_summary(const encoders::FitReport& r, const std::string& out) {
   const encoders::ProbeMeans m = encoders::mean_probe(r.metadata.at("probe"));
   fmt::print(
@@ -64,7 +57,7 @@ Command fit_encoder_command() {
         return [o]() -> nlohmann::json {
           encoders::set_torch_threads(o->threads);
           apply_overrides(o->fit, o->sets);
-          const auto tasks = fit_tasks(o->fit.data.env.task);
+          const auto tasks = tasks::tasks_named(o->fit.data.env.task);
           const auto report = encoders::fit_encoder(o->fit, tasks, o->out, stdout);
           print_summary(report, o->out);
           return {

@@ -17,22 +17,14 @@ struct StripFlags {
   std::string out = "trajectories.png";
 };
 
-std::vector<std::string> expand_families(const std::vector<std::string>& names) {
-  std::vector<std::string> out;
-  for (const auto& name : names) {
-    if (const tasks::Family* f = tasks::find_family(name)) {
-      for (const auto& t : f->task_names()) out.push_back(t);
-    } else {
-      out.push_back(name);
-    }
-  }
-  return out;
-}
-
 nlohmann::json draw(const StripFlags& f) {
   std::vector<experiments::TaskStrip> strips;
   nlohmann::json rows = nlohmann::json::array();
-  for (const auto& task : expand_families(f.tasks)) {
+  std::vector<std::string> names;
+  for (const auto& name : f.tasks) {
+    for (auto& task : tasks::tasks_named(name)) names.push_back(std::move(task));
+  }
+  for (const auto& task : names) {
     env::EnvConfig config = f.env;
     config.task = task;
     strips.push_back(experiments::expert_strip(config, f.strip));
@@ -58,7 +50,7 @@ Command trajectory_strip_command() {
       "successful trajectories), from the scripted expert",
       [](CLI::App& sub) {
         auto f = std::make_shared<StripFlags>();
-        sub.add_option("--tasks", f->tasks, "comma-separated tasks or families")
+        sub.add_option("--tasks", f->tasks, "comma-separated tasks, families or all")
             ->delimiter(',')
             ->capture_default_str();
         sub.add_option("--variant", f->env.variant, "fixed or random goals")

@@ -126,6 +126,12 @@ const Family* find_family(std::string_view name) {
   return nullptr;
 }
 
+std::vector<std::string> tasks_named(std::string_view name) {
+  if (name == "all") return task_names();
+  if (const Family* f = find_family(name)) return f->task_names();
+  return {resolve_task_name(name).task};
+}
+
 const Family& family(std::string_view name) {
   if (const Family* f = find_family(name)) return *f;
   std::vector<std::string> names;

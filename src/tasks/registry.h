@@ -28,6 +28,9 @@ std::vector<std::string> task_names();
 // "reach-v2-goal-hidden", "reach-v2-goal-observable"). Throws lagea::Error listing the known
 // tasks when no family knows `name`.
 TaskName resolve_task_name(std::string_view name);
+// The canonical task names `name` stands for: "all" every task, a family its tasks, else the one
+// task (throws as resolve_task_name for an unknown name).
+std::vector<std::string> tasks_named(std::string_view name);
 std::unique_ptr<Task> make_task(std::string_view name);
 
 }  // namespace lagea::tasks

@@ -17,9 +17,8 @@ namespace {
 constexpr double kActionScale = 0.05;
 
 Environment upstream(const std::string& task) {
-  const std::string dir = upstream_assets(tasks::family("fetch"));
-  if (!std::filesystem::is_directory(dir)) throw std::runtime_error("no upstream assets at " + dir);
-  return Environment({.task = task, .variant = "random", .assets = dir});
+  return Environment(
+      {.task = task, .variant = "random", .assets = upstream_assets(tasks::family("fetch"))});
 }
 
 bool have_upstream() {

@@ -68,10 +68,11 @@ double steps_to_rest(double speed, const Vec3& dir, double step_seconds) {
 }
 
 struct Poke {
-  Vec3 dir;       // unit, in the table's plane
-  double speed;   // m/s the puck should leave with
-  bool strong;    // faster than a poke from touching gives (see kStrongBase)
-  double run_up;  // m back from the touch point where the poke starts
+  Vec3 dir;      // unit, in the table's plane
+  double speed;  // m/s the puck should leave with
+  bool strong;   // faster than a poke from touching gives (see kStrongBase)
+  // m back from the touch point where the poke starts
+  double run_up() const { return strong ? kRunUp : 0.0; }
 };
 
 // The next poke for a puck resting at `puck`.
@@ -80,7 +81,7 @@ Poke plan(const Vec3& puck, const Vec3& goal) {
   const Vec3 v = poke_velocity(d);
   const double speed = norm(v);
   const bool strong = speed > kPokeSpeed;
-  return {scale(v, 1 / speed), speed, strong, strong ? kRunUp : 0.0};
+  return {scale(v, 1 / speed), speed, strong};
 }
 
 // Whether the fingers moving straight from `from` to `to` keep clear of the puck.
@@ -127,7 +128,7 @@ Action while_gliding(const View& s) {
   if (s.low) return rise(s);
   const Vec3 rest = add(s.puck, glide(s.velocity));
   const Poke next = plan(rest, s.goal);
-  const Vec3 back = sub(touch_point(rest, next.dir), scale(next.dir, next.run_up + kStandOff));
+  const Vec3 back = sub(touch_point(rest, next.dir), scale(next.dir, next.run_up() + kStandOff));
   return fetch::move(s.grip, {back[0], back[1], s.puck[2] + kHover}, -1.0f);
 }
 
@@ -137,11 +138,11 @@ Action at_rest(const View& s) {
   using fetch::move;
   const Poke next = plan(s.puck, s.goal);
   const Vec3 touch = touch_point(s.puck, next.dir);
-  const Vec3 start = sub(touch, scale(next.dir, next.run_up));
+  const Vec3 start = sub(touch, scale(next.dir, next.run_up()));
   const Vec3 back = sub(start, scale(next.dir, kStandOff));
   const Vec3 rel = sub(s.grip, touch);
   const bool on_line = s.low && std::abs(cross_xy(rel, next.dir)) < 0.004 &&
-                       dot_xy(rel, next.dir) > -(kStandOff + next.run_up + 0.008);
+                       dot_xy(rel, next.dir) > -(kStandOff + next.run_up() + 0.008);
   if (on_line) {
     if (dot_xy(sub(s.grip, start), next.dir) < -kCloseEnough) return move(s.grip, start, -1.0f);
     if (s.steps_left > steps_to_rest(next.speed, next.dir, s.step_seconds) + kSpareSteps)
