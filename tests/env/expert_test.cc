@@ -1,6 +1,11 @@
 // The scripted expert solves every registered task on our scenes (a few seeds, random goal),
 // and goal images are the frame of its first success.
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
 
 #include "env/goal_image.h"
 #include "env/rollout.h"
@@ -55,6 +60,33 @@ TEST(ExpertSlide, SucceedsOnMostSeeds) {
   Environment env({.task = "FetchSlide-v4", .variant = "random"});
   const auto summary = rollout(env, {.policy = "expert", .episodes = 20, .seed = 1000});
   EXPECT_GE(summary.final_rate(), 0.8);  // 18 of 20 when measured; random: 0 of 20
+}
+
+// A block at the table's far edge with its goal back toward the robot cannot be got behind (the
+// approach point, 6.5 cm behind it, lies beyond x = 1.52): Push's expert rolls it toward the robot
+// over its near edge first.
+TEST(ExpertPush, RollsAFarEdgeBlockTowardTheRobot) {
+  Environment env({.task = "FetchPush-v4", .variant = "random"});
+  const int body = mj_name2id(env.physics().model(), mjOBJ_BODY, "object0");
+  int far = 0, rolled = 0, solved = 0;
+  for (uint64_t seed = 1000; seed < 1030; ++seed) {
+    Step step = env.reset(seed);
+    const auto& [object, goal] = std::pair(step.info.object, step.info.goal);
+    const double toward_robot =
+        (object[0] - goal[0]) / std::hypot(object[0] - goal[0], object[1] - goal[1]);
+    if (object[0] + 0.065 * toward_robot <= 1.52) continue;  // the approach point is in reach
+    ++far;
+    double least_upright = 1;  // the block's z axis against the world's
+    for (int t = 0; t < env.horizon(); ++t) {
+      step = env.step(env.expert_action());
+      least_upright = std::min(least_upright, env.physics().data()->xmat[9 * body + 8]);
+    }
+    rolled += least_upright < 0.5;  // tipped past 60 degrees
+    solved += step.info.success;
+  }
+  ASSERT_GE(far, 3);  // 1005, 1018, 1021, 1029 when written
+  EXPECT_EQ(rolled, far);
+  EXPECT_GE(solved, far - 1);  // all four when measured
 }
 
 // The Fetch robot starts every episode's clock at 0: Slide's expert times its poke by it.
