@@ -27,8 +27,7 @@ template <typename Options>
 nlohmann::json contact_sheet(const Options& o, int width, int height) {
   std::vector<render::Image> images;
   nlohmann::json steps = nlohmann::json::array();
-  const auto names =
-      o.env.task == "all" ? tasks::task_names() : tasks::family(o.env.task).task_names();
+  const auto names = tasks::tasks_named(o.env.task);
   for (const char* variant : {"fixed", "random"}) {
     for (const auto& name : names) {
       env::EnvConfig config = o.env;

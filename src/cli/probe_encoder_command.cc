@@ -101,7 +101,7 @@ Command probe_encoder_command() {
             sub.add_option("--set", o->sets,
                            "image encoder config override key=value, e.g. "
                            "pixels.preprocess.size=32");
-            sub.footer("--task all probes every registered task.");
+            sub.footer("--task all probes every registered task, --task FAMILY each of its tasks.");
             return [o]() -> nlohmann::json {
               encoders::set_torch_threads(o->threads);
               std::vector<std::unique_ptr<encoders::ImageEncoder>> encoders;
@@ -111,8 +111,7 @@ Command probe_encoder_command() {
                 config.spec = spec;
                 encoders.push_back(encoders::make_image_encoder(config));
               }
-              std::vector<std::string> tasks = {o->probe.env.task};
-              if (o->probe.env.task == "all") tasks = lagea::tasks::task_names();
+              const auto tasks = lagea::tasks::tasks_named(o->probe.env.task);
               nlohmann::json results = nlohmann::json::array();
               for (const auto& task : tasks) results.push_back(probe_task(*o, task, encoders));
               return {{"tasks", results}, {"mean", summarise(results)}};

@@ -73,14 +73,13 @@ std::string command_line() {
   return out;
 }
 
-// "all", or a comma-separated list; each name checked before anything is recorded.
+// A comma-separated list of tasks, families or "all"; each name checked before anything is
+// recorded (an unknown one fails naming the known ones).
 std::vector<std::string> probe_tasks(const std::string& spec) {
-  if (spec == "all") return lagea::tasks::task_names();
   std::vector<std::string> tasks;
   std::stringstream in(spec);
-  for (std::string task; std::getline(in, task, ',');) {
-    lagea::tasks::resolve_task_name(task);  // an unknown name fails here, naming the known ones
-    tasks.push_back(task);
+  for (std::string name; std::getline(in, name, ',');) {
+    for (auto& task : lagea::tasks::tasks_named(name)) tasks.push_back(std::move(task));
   }
   if (tasks.empty()) fail("--task: no task given");
   return tasks;

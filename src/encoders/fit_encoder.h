@@ -40,11 +40,14 @@ struct FitConfig {
   int64_t probe_seed = 0;  // probe-encoder's default seeds, so its numbers reproduce the metadata
   FittedNetworkConfig network;
   int steps = 2000;
-  int batch = 32;                // expert transitions per update (and as many random ones)
-  double learning_rate = 3e-3;   // from scratch, not LIV's fine-tuning 1e-5 (measured on reach)
-  double gamma = 0.98;           // LIV's/VIP's discount
-  int max_gap = 1;               // transitions (o_t, o_t+k), k uniform in 1..max_gap (VIP: 1)
-  double value_scale = 10;       // V = value_scale * cosine (1 learned nothing in 1000 updates)
+  int batch = 32;               // expert transitions per update (and as many random ones)
+  double learning_rate = 3e-3;  // from scratch, not LIV's fine-tuning 1e-5 (measured on reach)
+  double gamma = 0.98;          // LIV's/VIP's discount
+  int max_gap = 1;              // transitions (o_t, o_t+k), k uniform in 1..max_gap (VIP: 1)
+  // V = value_scale * cosine spans 2 value_scale, and the value must span 1/(1 - gamma) = 50:
+  // at 10 frames far from the goal saturate (drawer-close Spearman 0.33, door-open 0.53; at 60
+  // 0.74 and 0.93)
+  double value_scale = 60;
   double language_weight = 1.0;  // weight of the language-goal VIP term and the InfoNCE term
   double temperature = 0.1;      // InfoNCE temperature on cosine similarities (CLIP's start)
   int64_t seed = 1;              // network weights and batch draws
@@ -63,8 +66,8 @@ struct FitConfig {
     v("max_gap", max_gap, "longest k of the k-step transitions (1: VIP's consecutive frames)",
       at_least(1));
     v("value_scale", value_scale,
-      "V(o; g) = value_scale x cos: a cosine alone spans 2 of the ~50 steps a value must tell "
-      "apart",
+      "V(o; g) = value_scale x cos: its span, 2 x value_scale, must cover the value's 1/(1 - "
+      "gamma) = 50 steps",
       above(0));
     v("language_weight", language_weight, "weight of the language terms (0: image goals only)",
       at_least(0));
