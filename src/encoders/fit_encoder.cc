@@ -178,7 +178,14 @@ class Fitter {
         params, torch::optim::AdamOptions(config.learning_rate));
   }
 
-  Losses update() {
+  Losses update(int step) {
+    if (config_.decay) {
+      const double fraction = 1.0 - static_cast<double>(step - 1) / config_.steps;
+      for (auto& group : optimizer_->param_groups()) {
+        static_cast<torch::optim::AdamOptions&>(group.options())
+            .lr(config_.learning_rate * fraction);
+      }
+    }
     const UpdateBatch b = draw_batch(tasks_, config_.batch, config_.max_gap, rng_);
     const Losses l = losses(b);
     optimizer_->zero_grad();
@@ -267,7 +274,7 @@ std::vector<FitLossPoint> train(Fitter& fitter, const FitConfig& c, std::FILE* l
   const int every = std::max(1, c.steps / 10);
   const auto start = Clock::now();
   for (int step = 1; step <= c.steps; ++step) {
-    const Losses l = fitter.update();
+    const Losses l = fitter.update(step);
     sum.total += l.total.item<double>();
     sum.image += l.image.item<double>();
     sum.language += l.language.item<double>();

@@ -42,8 +42,11 @@ struct FitConfig {
   int steps = 2000;
   int batch = 32;               // expert transitions per update (and as many random ones)
   double learning_rate = 3e-3;  // from scratch, not LIV's fine-tuning 1e-5 (measured on reach)
-  double gamma = 0.98;          // LIV's/VIP's discount
-  int max_gap = 1;              // transitions (o_t, o_t+k), k uniform in 1..max_gap (VIP: 1)
+  // the step size falls linearly to 0 over the updates: ten MT10 tasks, mean Spearman 0.835 ->
+  // 0.876
+  bool decay = true;
+  double gamma = 0.98;  // LIV's/VIP's discount
+  int max_gap = 1;      // transitions (o_t, o_t+k), k uniform in 1..max_gap (VIP: 1)
   // V = value_scale * cosine spans 2 value_scale, and the value must span 1/(1 - gamma) = 50:
   // at 10 frames far from the goal saturate (drawer-close Spearman 0.33, door-open 0.53; at 60
   // 0.74 and 0.93)
@@ -62,6 +65,7 @@ struct FitConfig {
     v("steps", steps, "Adam updates", at_least(1));
     v("batch", batch, "expert transitions per update, plus as many random ones", at_least(2));
     v("learning_rate", learning_rate, "Adam step size", above(0));
+    v("decay", decay, "the step size falls linearly from learning_rate to 0 over the updates");
     v("gamma", gamma, "discount of the VIP value (LIV uses 0.98)", within(0, 1));
     v("max_gap", max_gap, "longest k of the k-step transitions (1: VIP's consecutive frames)",
       at_least(1));
