@@ -42,11 +42,9 @@ struct FitConfig {
   int steps = 2000;
   int batch = 32;               // expert transitions per update (and as many random ones)
   double learning_rate = 3e-3;  // from scratch, not LIV's fine-tuning 1e-5 (measured on reach)
-  // the step size falls linearly to 0 over the updates: ten MT10 tasks, mean Spearman 0.835 ->
-  // 0.876
-  bool decay = true;
-  double gamma = 0.98;  // LIV's/VIP's discount
-  int max_gap = 1;      // transitions (o_t, o_t+k), k uniform in 1..max_gap (VIP: 1)
+  bool decay = true;            // step size falls linearly to 0: MT10 mean Spearman 0.835 -> 0.876
+  double gamma = 0.98;          // LIV's/VIP's discount
+  int max_gap = 1;              // transitions (o_t, o_t+k), k uniform in 1..max_gap (VIP: 1)
   // V = value_scale * cosine spans 2 value_scale, and the value must span 1/(1 - gamma) = 50:
   // at 10 frames far from the goal saturate (drawer-close Spearman 0.33, door-open 0.53; at 60
   // 0.74 and 0.93)
