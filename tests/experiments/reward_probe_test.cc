@@ -3,7 +3,9 @@
 // ~0 correlation), and every probed method's terms come out finite.
 #include "experiments/reward_probe.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -40,7 +42,8 @@ class RewardProbe : public ::testing::Test {
     learn::set_torch_threads(1);
     RewardProbeConfig probe{
         .epsilons = {0, 1}, .train_episodes = 2, .heldout_episodes = 5, .updates = 20};
-    dir_ = fs::temp_directory_path() / "lagea_reward_probe_test";
+    // one per process: ctest runs this suite's tests as parallel processes
+    dir_ = fs::temp_directory_path() / fmt::format("lagea_reward_probe_test_{}", getpid());
     result_ = new RewardProbeResult(
         probe_rewards(tiny_config(), probe, {"liv", "lagea"}, dir_ / "feedback"));
   }

@@ -1,6 +1,8 @@
 // Plans, directories and run outcomes for the sweep tests (local and Slurm launchers).
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -11,8 +13,13 @@
 
 namespace lagea::experiments {
 
+// An empty directory `name`, one per test: ctest runs a binary's tests as parallel processes,
+// and tests sharing a fixture (the report's runs) would otherwise clear each other's files.
 inline std::filesystem::path fresh_dir(const std::string& name) {
-  std::filesystem::path dir = std::filesystem::temp_directory_path() / name;
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      (test ? name + "_" + test->test_suite_name() + "." + test->name() : name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
