@@ -76,11 +76,10 @@ std::string command_line() {
 // A comma-separated list of tasks, families or "all"; each name checked before anything is
 // recorded (an unknown one fails naming the known ones).
 std::vector<std::string> probe_tasks(const std::string& spec) {
-  std::vector<std::string> tasks;
+  std::vector<std::string> names;
   std::stringstream in(spec);
-  for (std::string name; std::getline(in, name, ',');) {
-    for (auto& task : lagea::tasks::tasks_named(name)) tasks.push_back(std::move(task));
-  }
+  for (std::string name; std::getline(in, name, ',');) names.push_back(name);
+  const auto tasks = lagea::tasks::tasks_named(names);
   if (tasks.empty()) fail("--task: no task given");
   return tasks;
 }

@@ -20,11 +20,7 @@ struct StripFlags {
 nlohmann::json draw(const StripFlags& f) {
   std::vector<experiments::TaskStrip> strips;
   nlohmann::json rows = nlohmann::json::array();
-  std::vector<std::string> names;
-  for (const auto& name : f.tasks) {
-    for (auto& task : tasks::tasks_named(name)) names.push_back(std::move(task));
-  }
-  for (const auto& task : names) {
+  for (const auto& task : tasks::tasks_named(f.tasks)) {
     env::EnvConfig config = f.env;
     config.task = task;
     strips.push_back(experiments::expert_strip(config, f.strip));

@@ -132,6 +132,14 @@ std::vector<std::string> tasks_named(std::string_view name) {
   return {resolve_task_name(name).task};
 }
 
+std::vector<std::string> tasks_named(const std::vector<std::string>& names) {
+  std::vector<std::string> out;
+  for (const auto& name : names) {
+    for (auto& task : tasks_named(name)) out.push_back(std::move(task));
+  }
+  return out;
+}
+
 const Family& family(std::string_view name) {
   if (const Family* f = find_family(name)) return *f;
   std::vector<std::string> names;

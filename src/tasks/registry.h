@@ -31,6 +31,8 @@ TaskName resolve_task_name(std::string_view name);
 // The canonical task names `name` stands for: "all" every task, a family its tasks, else the one
 // task (throws as resolve_task_name for an unknown name).
 std::vector<std::string> tasks_named(std::string_view name);
+// The same for each name in turn, concatenated.
+std::vector<std::string> tasks_named(const std::vector<std::string>& names);
 std::unique_ptr<Task> make_task(std::string_view name);
 
 }  // namespace lagea::tasks

@@ -42,6 +42,20 @@ TEST(Registry, ResolvesFetchSpellings) {
   EXPECT_THROW(resolve_task_name("fetch"), Error);
 }
 
+// What the commands' --task takes: all, a family, one task in any spelling, or a list of these.
+TEST(Registry, TasksNamedExpandsAllFamiliesAndSpellings) {
+  EXPECT_EQ(tasks_named("all"), task_names());
+  EXPECT_EQ(tasks_named("fetch"), family("fetch").task_names());
+  EXPECT_EQ(tasks_named("reach"), std::vector<std::string>{"reach-v2"});
+  EXPECT_EQ(tasks_named("fetch_slide"), std::vector<std::string>{"FetchSlide-v4"});
+  const auto listed = tasks_named(std::vector<std::string>{"fetch-push", "metaworld"});
+  ASSERT_EQ(listed.size(), 1 + family("metaworld").task_names().size());
+  EXPECT_EQ(listed.front(), "FetchPush-v4");
+  EXPECT_EQ(listed.back(), family("metaworld").task_names().back());
+  EXPECT_THROW(tasks_named("reach-v3"), Error);
+  EXPECT_TRUE(tasks_named(std::vector<std::string>{}).empty());
+}
+
 TEST(Registry, UnknownNameListsKnownTasks) {
   try {
     make_task("reach-v3");

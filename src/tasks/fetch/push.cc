@@ -30,6 +30,7 @@ constexpr double kClearance = 0.04;
 constexpr double kRollBeyondX = 1.52, kRollGrip = 0.018, kRollPull = 0.0125;
 constexpr double kHalfSize = 0.025;  // the block's half edge
 constexpr double kRollLow = 0.015;   // the grip this close above the block's top presses on it
+constexpr double kOverTop = 0.05;    // a grip this high above the block's top passes over it
 // A block is mid-roll while none of its axes is within 5 degrees of vertical.
 constexpr double kUpright = 0.996;
 
@@ -39,18 +40,21 @@ double uprightness(const std::array<double, 4>& q) {  // the largest |z| of the 
                    std::abs(1 - 2 * (x * x + y * y))});
 }
 
-// One step of the roll; `top` is the resting block's top face height.
+// One step of the roll; `top` is the resting block's top face height, `rolling` says the block is
+// tipping under fingers already pressed low on its near side.
 Action roll(const Vec3& grip, const Vec3& object, double top, bool rolling) {
   const double near = object[0] - kHalfSize, press_x = near + kRollGrip;
-  const bool low = grip[2] < top + kRollLow;
-  if (low && (rolling || (grip[0] > near + 0.004 && grip[0] < press_x + 0.006))) {
+  const bool pressing =
+      grip[2] < top + kRollLow && grip[0] > near + 0.004 && grip[0] < press_x + 0.006;
+  if (rolling || pressing) {
     Action a = move(grip, {grip[0], object[1], top}, -1.0f);
     a[0] = static_cast<float>(-kRollPull / fetch::kActionScale);
     return a;
   }
   const double gap = std::hypot(press_x - grip[0], object[1] - grip[1]);
   if (gap < 0.006) return move(grip, {press_x, object[1], top}, -1.0f);
-  if (gap < 0.06 && grip[2] < top + 0.02) return move(grip, {grip[0], grip[1], top + 0.05}, -1.0f);
+  if (gap < 0.06 && grip[2] < top + 0.02)
+    return move(grip, {grip[0], grip[1], top + kOverTop}, -1.0f);
   return move(grip, {press_x, object[1], top + 0.04}, -1.0f, 1.0);
 }
 
@@ -101,7 +105,7 @@ class Push final : public fetch::FetchTask {
     if (xy_distance(grip, behind) > 0.015) {                 // travel above the object's height
       if (low) return move(grip, {grip[0], grip[1], object[2] + kHover}, -1.0f);
       if (over_block && along > 0 && grip[2] < object[2] + kClearance)
-        return move(grip, {grip[0], grip[1], top + 0.05}, -1.0f);
+        return move(grip, {grip[0], grip[1], top + kOverTop}, -1.0f);
       return move(grip, {behind[0], behind[1], object[2] + kHover}, -1.0f);
     }
     return move(grip, behind, -1.0f);
