@@ -78,6 +78,11 @@ TEST(FitEncoder, IsDeterministicForASeedAndWritesItsMetadata) {
   std::FILE* log = std::tmpfile();
   const auto ra = fit_encoder(config, {"reach"}, a, log);
   const auto rb = fit_encoder(config, {"reach"}, b, log);
+  config.decay = false;  // a constant step size: the same first update, different later ones
+  const auto rd = fit_encoder(config, {"reach"}, c, log);
+  EXPECT_EQ(ra.losses.front().total, rd.losses.front().total);
+  EXPECT_NE(ra.losses.back().total, rd.losses.back().total);
+  config.decay = true;
   config.seed = 2;
   const auto rc = fit_encoder(config, {"reach"}, c, log);
   std::fclose(log);
