@@ -53,7 +53,8 @@ void add_options(CLI::App& sub, ProbeRewardOptions& o) {
   sub.add_option("--out", o.out, "report directory: report.md, report.json, feedback/")
       ->capture_default_str();
   sub.footer(
-      "--task all probes every registered task, --task a,b the tasks listed. Scores are on the "
+      "--task all probes every registered task, --task a,b the tasks or families listed (e.g. "
+      "metaworld,fetch-push). Scores are on the "
       "held-out episodes only: "
       "Spearman of the episode's return under each signal with its quality level (1 - epsilon) "
       "and with its mean task progress, ROC-AUC of the per-step value for steps of episodes "
