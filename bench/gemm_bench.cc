@@ -1,7 +1,7 @@
-// The GEMM rate the learners get: learn::linear's forward (oneDNN sgemm plus the bias copy) at
-// the loop's shapes, 256 rows by 256 x 256 (SAC's hidden layers) and 256 x 768 (the image head on
-// 16 px frames), on 1 thread, in GMAC/s. scripts/throughput.sh divides each method's measured
-// multiply-adds per env step by this rate to state the loop's arithmetic floor.
+// The GEMM rate the learners get: learn::mlp's forward of one layer (oneDNN sgemm plus the bias
+// copy) at the loop's shapes, 256 rows by 256 x 256 (SAC's hidden layers) and 256 x 768 (the image
+// head on 16 px frames), on 1 thread, in GMAC/s. scripts/throughput.sh divides each method's
+// measured multiply-adds per env step by this rate to state the loop's arithmetic floor.
 //   build/bench/gemm_bench [--benchmark_format=json]
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
@@ -18,7 +18,7 @@ void BM_Linear(benchmark::State& state) {
   torch::NoGradGuard no_grad;
   at::Tensor x = torch::randn({rows, in}, gen), w = torch::randn({out, in}, gen);
   at::Tensor b = torch::randn({out}, gen);
-  for (auto _ : state) benchmark::DoNotOptimize(lagea::learn::linear(x, w, b));
+  for (auto _ : state) benchmark::DoNotOptimize(lagea::learn::mlp(x, {w, b}));
   state.counters["GMAC/s"] = benchmark::Counter(
       double(rows * in * out) * 1e-9 * double(state.iterations()), benchmark::Counter::kIsRate);
 }

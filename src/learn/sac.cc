@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "learn/adam_state.h"
+#include "learn/fused_updates.h"
 #include "learn/linear.h"
 
 namespace lagea::learn {
@@ -18,7 +19,7 @@ namespace {
 
 // ---------------------------------------------------------------------------------- networks
 
-// Linear-ReLU-Linear-ReLU-Linear; the modules hold the parameters, learn::linear does the math.
+// Linear-ReLU-Linear-ReLU-Linear; the modules hold the parameters, learn::mlp does the math.
 // (Measured here: batched-matmul "ensemble" critics are ~2x slower than plain GEMM layers on
 // this CPU build, so each critic is its own MLP.)
 struct MlpImpl : torch::nn::Module {
@@ -27,10 +28,7 @@ struct MlpImpl : torch::nn::Module {
         l2(register_module("l2", torch::nn::Linear(hidden, hidden))),
         l3(register_module("l3", torch::nn::Linear(hidden, out))) {}
   torch::Tensor forward(const torch::Tensor& x) {
-    auto layer = [](torch::nn::Linear& l, const torch::Tensor& in) {
-      return linear(in, l->weight, l->bias);
-    };
-    return layer(l3, torch::relu(layer(l2, torch::relu(layer(l1, x)))));
+    return mlp(x, {l1->weight, l1->bias, l2->weight, l2->bias, l3->weight, l3->bias});
   }
   torch::nn::Linear l1, l2, l3;
 };
@@ -131,7 +129,7 @@ struct Sac::Impl {
   // target <- (1 - tau) target + tau online
   void update_target() {
     torch::NoGradGuard no_grad;
-    target_params.values.lerp_(critic_params.values, config.tau);
+    lerp_in_place(target_params.values, critic_params.values, config.tau);
   }
 
   // The networks' storage in a fixed order: what a checkpoint holds and parameters() returns.
@@ -175,7 +173,7 @@ struct Sac::Impl {
     auto critic_loss = (q - y.unsqueeze(0)).square().mean({1, 2}).sum();
     critic_params.zero_grad();
     critic_loss.backward();
-    critic_opt.step();
+    adam_step(critic_opt);
 
     // actor: minimise alpha log pi(a|s) - min_j Q_j(s, a), a ~ pi fresh; gradients only into
     // the actor (backward with `inputs` skips the critics' weight gradients entirely)
@@ -184,14 +182,14 @@ struct Sac::Impl {
     auto actor_loss = (alpha * logp - q_pi).mean();
     actor_params.zero_grad();
     torch::autograd::backward({actor_loss}, {}, c10::nullopt, false, actor->parameters());
-    actor_opt.step();
+    adam_step(actor_opt);
 
     // temperature: move entropy -log pi towards the target entropy
     auto entropy = -logp.detach();
     auto alpha_loss = (log_alpha.exp() * (entropy - target_entropy)).mean();
     alpha_opt.zero_grad();
     alpha_loss.backward();
-    alpha_opt.step();
+    adam_step(alpha_opt);
 
     update_target();
     return {critic_loss.item<double>(),       actor_loss.item<double>(),

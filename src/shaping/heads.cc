@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "learn/adam_state.h"
+#include "learn/fused_updates.h"
 #include "learn/linear.h"
 #include "shaping/state_archive.h"
 
@@ -18,12 +19,11 @@ torch::nn::Sequential make_mlp(int64_t in, const HeadConfig& c, at::Generator& g
   return mlp;
 }
 
-// The Sequential holds the parameters (and names them in checkpoints); learn::linear computes.
+// The Sequential holds the parameters (and names them in checkpoints); learn::mlp computes.
 at::Tensor forward(torch::nn::Sequential mlp, const at::Tensor& rows) {  // a shared handle
   const auto& first = *mlp[0]->as<torch::nn::LinearImpl>();
   const auto& second = *mlp[2]->as<torch::nn::LinearImpl>();
-  at::Tensor hidden = torch::relu(learn::linear(rows, first.weight, first.bias));
-  return learn::linear(hidden, second.weight, second.bias);
+  return learn::mlp(rows, {first.weight, first.bias, second.weight, second.bias});
 }
 
 at::Tensor project(torch::nn::Sequential mlp, const at::Tensor& x) {
@@ -67,7 +67,7 @@ at::Tensor ProjectionHeads::feedback(const at::Tensor& x) const {
 void ProjectionHeads::step(const at::Tensor& loss) {
   impl_->adam->zero_grad();
   loss.backward();
-  impl_->adam->step();
+  learn::adam_step(*impl_->adam);
 }
 
 void ProjectionHeads::save(torch::serialize::OutputArchive& archive) const {

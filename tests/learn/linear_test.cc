@@ -22,11 +22,11 @@ Case random_case(int64_t rows, int64_t in, int64_t out, uint64_t seed) {
   return {draw({rows, in}), draw({out, in}), draw({out})};
 }
 
-// The same loss through learn::linear and through libtorch's own linear: values and all three
-// gradients agree to float rounding.
+// The same loss through a one-layer learn::mlp and through libtorch's own linear: values and all
+// three gradients agree to float rounding.
 void expect_matches_libtorch(const Case& c, const at::Tensor& x_used) {
   auto upstream = torch::randn({x_used.size(0), c.weight.size(0)});
-  auto ours = (linear(x_used, c.weight, c.bias) * upstream).sum();
+  auto ours = (mlp(x_used, {c.weight, c.bias}) * upstream).sum();
   auto ours_grads = torch::autograd::grad({ours}, {c.x, c.weight, c.bias});
   auto theirs = (torch::nn::functional::linear(x_used, c.weight, c.bias) * upstream).sum();
   auto their_grads = torch::autograd::grad({theirs}, {c.x, c.weight, c.bias});
@@ -36,25 +36,62 @@ void expect_matches_libtorch(const Case& c, const at::Tensor& x_used) {
   }
 }
 
-TEST(Linear, MatchesLibtorchForwardAndBackward) {
+TEST(Mlp, OneLayerMatchesLibtorchForwardAndBackward) {
   for (auto [rows, in, out] : {std::tuple{256, 43, 256}, {1, 39, 8}, {7, 256, 1}}) {
     auto c = random_case(rows, in, out, 1);
     expect_matches_libtorch(c, c.x);
   }
 }
 
-TEST(Linear, LeavesTheBiasAloneForOneRow) {
+TEST(Mlp, LeavesTheBiasAloneForOneRow) {
   auto c = random_case(1, 6, 3, 4);
   auto before = c.bias.detach().clone();
-  linear(c.x, c.weight, c.bias);
+  mlp(c.x, {c.weight, c.bias});
   EXPECT_TRUE(torch::equal(c.bias.detach(), before));
 }
 
-TEST(Linear, TakesNonContiguousInput) {
+TEST(Mlp, TakesNonContiguousInput) {
   auto c = random_case(16, 32, 8, 2);
   auto x_t = c.x.t().contiguous().detach().requires_grad_(true);  // (32 x 16)
   Case transposed{x_t, c.weight, c.bias};
   expect_matches_libtorch(transposed, x_t.t());  // a strided (16 x 32) view
+}
+
+// A three-layer mlp is one node, and its numbers are those of one-layer mlps with torch::relu
+// between them, bit for bit: the output and every gradient, for each set of inputs that
+// needs one (the SAC actor update needs x's only, the heads' "before" rows none).
+TEST(Mlp, DeepIsLayerByLayerBitForBit) {
+  auto gen = at::make_generator<at::CPUGeneratorImpl>(5);
+  auto draw = [&](at::IntArrayRef shape) { return at::empty(shape).normal_(0.0, 0.5, gen); };
+  const at::Tensor x = draw({64, 43}), upstream = draw({64, 3});
+  const std::vector<at::Tensor> layers = {draw({32, 43}), draw({32}),    draw({32, 32}),
+                                          draw({32}),     draw({3, 32}), draw({3})};
+  // which of x, W1, b1, ..., b3 need gradients
+  for (std::vector<bool> needs : {std::vector<bool>(7, true),
+                                  {true, false, false, false, false, false, false},
+                                  {false, false, false, false, false, true, true},
+                                  {false, true, false, false, false, false, false}}) {
+    auto leaves = [&] {
+      std::vector<at::Tensor> v{x.clone()};
+      for (const auto& l : layers) v.push_back(l.clone());
+      for (size_t i = 0; i < v.size(); ++i) v[i].requires_grad_(needs[i]);
+      return v;
+    };
+    auto a = leaves(), b = leaves();
+    at::Tensor fused = mlp(a[0], {a[1], a[2], a[3], a[4], a[5], a[6]});
+    at::Tensor h = torch::relu(mlp(b[0], {b[1], b[2]}));
+    at::Tensor chained = mlp(torch::relu(mlp(h, {b[3], b[4]})), {b[5], b[6]});
+    EXPECT_TRUE(torch::equal(fused, chained));
+    std::vector<at::Tensor> wanted_a, wanted_b;
+    for (size_t i = 0; i < needs.size(); ++i) {
+      if (needs[i]) wanted_a.push_back(a[i]), wanted_b.push_back(b[i]);
+    }
+    auto grads_a = torch::autograd::grad({(fused * upstream).sum()}, wanted_a);
+    auto grads_b = torch::autograd::grad({(chained * upstream).sum()}, wanted_b);
+    for (size_t i = 0; i < grads_a.size(); ++i) {
+      EXPECT_TRUE(torch::equal(grads_a[i], grads_b[i])) << "gradient " << i;
+    }
+  }
 }
 
 TEST(Linear, InitUniformDrawsFromTheCallersGenerator) {
