@@ -40,7 +40,7 @@ for m in methods:
     floor_ms = macs / (gmacs * 1e9) * 1000 / cores
     table[m] = {"sps": mean("sps"), "episodes": len(rows), "macs": macs, "floor": floor_ms,
                 **{c[5:-3]: mean(c) for c in cols}}
-print(f"GEMM rate (learn::linear 256x256x256, 1 thread): {gmacs:.1f} GMAC/s")
+print(f"GEMM rate (learn::mlp, one 256x256x256 layer, 1 thread): {gmacs:.1f} GMAC/s")
 print(f"{'':24s}" + "".join(f"{m:>10s}" for m in methods))
 def line(name, key, fmt="{:10.2f}"):
     print(f"{name:24s}" + "".join(fmt.format(table[m][key]) for m in methods))

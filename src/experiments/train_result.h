@@ -27,7 +27,7 @@ struct TrainResult {
   std::vector<std::pair<std::string, int64_t>> feedback;
   // this session's wall time per env step by stage (StageClock), in ms
   std::vector<std::pair<std::string, double>> ms_per_step;
-  // this session's GEMM multiply-adds (learn::linear) per env step after the warm-up
+  // this session's GEMM multiply-adds (learn::mlp) per env step after the warm-up
   double gemm_multiply_adds_per_step = 0;
 };
 

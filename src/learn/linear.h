@@ -28,7 +28,7 @@ at::Tensor mlp(const at::Tensor& x, at::TensorList layers);
 // from their seed, no global RNG).
 void init_uniform(torch::nn::Module& module, at::Generator& gen);
 
-// Multiply-adds done by linear()'s GEMMs in this process so far, forward and backward, on every
+// Multiply-adds done by mlp()'s GEMMs in this process so far, forward and backward, on every
 // thread: the learners' arithmetic, from which the throughput benchmark states the loop's floor.
 int64_t gemm_multiply_adds();
 
