@@ -33,7 +33,7 @@ find_path(MUJOCO_INCLUDE mujoco/mujoco.h REQUIRED)
 find_path(EGL_INCLUDE EGL/egl.h REQUIRED)
 find_path(OSMESA_INCLUDE GL/osmesa.h REQUIRED)
 find_package(Torch REQUIRED)
-# oneDNN's GEMM for the learners' linear layers (learn/linear.h says why). Its CMake package
+# oneDNN's GEMM for the learners' linear layers (learn/mlp.h says why). Its CMake package
 # demands OpenCL, which we do not use, so the library and header are found directly.
 find_library(DNNL_LIB dnnl REQUIRED)
 find_path(DNNL_INCLUDE oneapi/dnnl/dnnl.h REQUIRED)

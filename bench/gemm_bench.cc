@@ -6,7 +6,7 @@
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
-#include "learn/linear.h"
+#include "learn/mlp.h"
 #include "learn/sac.h"
 
 namespace {

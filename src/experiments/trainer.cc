@@ -24,7 +24,7 @@
 #include "experiments/stop_signals.h"
 #include "experiments/trainer_state.h"
 #include "experiments/where_ran.h"
-#include "learn/linear.h"
+#include "learn/mlp.h"
 #include "learn/sac.h"
 
 namespace lagea::experiments {

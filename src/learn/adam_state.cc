@@ -7,11 +7,6 @@
 namespace lagea::learn {
 namespace {
 
-// The key torch's optimizers file a parameter's state under.
-std::string state_key(const at::Tensor& param) {
-  return c10::guts::to_string(param.unsafeGetTensorImpl());
-}
-
 const std::vector<at::Tensor>& params(const torch::optim::Adam& adam) {
   LAGEA_CHECK(adam.param_groups().size() == 1);  // every optimizer here has one group
   return adam.param_groups()[0].params();
@@ -19,10 +14,14 @@ const std::vector<at::Tensor>& params(const torch::optim::Adam& adam) {
 
 }  // namespace
 
+std::string adam_state_key(const at::Tensor& param) {
+  return c10::guts::to_string(param.unsafeGetTensorImpl());
+}
+
 void save_adam(const torch::optim::Adam& adam, torch::serialize::OutputArchive& out) {
   const auto& ps = params(adam);
   for (size_t i = 0; i < ps.size(); ++i) {
-    auto it = adam.state().find(state_key(ps[i]));
+    auto it = adam.state().find(adam_state_key(ps[i]));
     if (it == adam.state().end()) continue;
     const auto& s = static_cast<const torch::optim::AdamParamState&>(*it->second);
     std::string key = std::to_string(i) + ".";
@@ -47,7 +46,7 @@ void load_adam(torch::optim::Adam& adam, torch::serialize::InputArchive& in) {
     s->exp_avg(exp_avg);
     s->exp_avg_sq(exp_avg_sq);
     if (in.try_read(key + "max_exp_avg_sq", max_exp_avg_sq)) s->max_exp_avg_sq(max_exp_avg_sq);
-    adam.state()[state_key(ps[i])] = std::move(s);
+    adam.state()[adam_state_key(ps[i])] = std::move(s);
   }
 }
 

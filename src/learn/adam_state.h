@@ -7,6 +7,9 @@
 
 namespace lagea::learn {
 
+// The key torch's optimizers file a parameter's state under (Optimizer::state()).
+std::string adam_state_key(const at::Tensor& param);
+
 // Each parameter's step and moments under "<index>.<name>" (parameters without state yet are
 // left out). The options are not written: they come from the config.
 void save_adam(const torch::optim::Adam& adam, torch::serialize::OutputArchive& out);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "learn/adam_state.h"
 
 // This file is compiled with -fno-math-errno (so that sqrt vectorises; it sets no errno either
 // way here) and -ffp-contract=off (a multiply-add is fused only where std::fma says so).
@@ -42,7 +43,8 @@ __attribute__((target("avx2,fma"))) void lerp_loop(int64_t n, float* __restrict 
 }
 
 bool dense_float(const at::Tensor& t) {
-  return t.defined() && t.scalar_type() == at::kFloat && t.is_contiguous() && !t.is_sparse();
+  return t.defined() && t.layout() == at::kStrided && t.scalar_type() == at::kFloat &&
+         t.is_contiguous();
 }
 
 }  // namespace
@@ -62,7 +64,7 @@ void adam_step(torch::optim::Adam& adam) {
   }
   for (const auto& p : group.params()) {
     if (!p.grad().defined()) continue;
-    auto& slot = adam.state()[c10::guts::to_string(p.unsafeGetTensorImpl())];
+    auto& slot = adam.state()[adam_state_key(p)];
     if (!slot) {  // as libtorch's first step creates it
       auto fresh = std::make_unique<torch::optim::AdamParamState>();
       fresh->step(0);

@@ -12,7 +12,7 @@
 #include "core/error.h"
 #include "learn/adam_state.h"
 #include "learn/fused_updates.h"
-#include "learn/linear.h"
+#include "learn/mlp.h"
 
 namespace lagea::learn {
 namespace {

@@ -6,7 +6,7 @@
 #include "core/rng.h"
 #include "learn/adam_state.h"
 #include "learn/fused_updates.h"
-#include "learn/linear.h"
+#include "learn/mlp.h"
 #include "shaping/state_archive.h"
 
 namespace lagea::shaping {

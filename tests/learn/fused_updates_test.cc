@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include "learn/adam_state.h"
+
 namespace lagea::learn {
 namespace {
 
@@ -32,8 +34,7 @@ TEST(FusedUpdates, AdamStepIsLibtorchsBitForBit) {
     EXPECT_TRUE(torch::equal(p_idle, idle));
     EXPECT_TRUE(torch::equal(q_idle, idle));
     auto moments = [](torch::optim::Adam& adam, const at::Tensor& param) {
-      auto& s = static_cast<torch::optim::AdamParamState&>(
-          *adam.state().at(c10::guts::to_string(param.unsafeGetTensorImpl())));
+      auto& s = static_cast<torch::optim::AdamParamState&>(*adam.state().at(adam_state_key(param)));
       return std::tuple{s.step(), s.exp_avg(), s.exp_avg_sq()};
     };
     auto [step_p, m_p, v_p] = moments(theirs, p);

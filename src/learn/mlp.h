@@ -16,11 +16,10 @@ namespace lagea::learn {
 // A multilayer perceptron: x (B x in) through layers = {W1, b1, W2, b2, ...}, Wk (out x in) and
 // bk (out), y = x Wk^T + bk with a ReLU between layers and none after the last; float32,
 // differentiable in x and every layer. It is one autograd node, not one per layer and per ReLU:
-// measured on SAC's update, that saves about 5 % of it. The arithmetic is the
-// same GEMMs and bias sums, in the same order, as layer-by-layer calls with torch::relu between
-// them, so the numbers are too (tests/learn/linear_test.cc checks it bit for bit). Each backward
-// computes only the gradients the graph task needs (actor updates skip the critics' weight
-// gradients).
+// measured on SAC's update, that saves about 5 % of it. The arithmetic is the same GEMMs and bias
+// sums, in the same order, as one-layer calls with torch::relu between them, so the numbers are
+// too (tests/learn/mlp_test.cc checks it bit for bit). Each backward computes only the gradients
+// the graph task needs (actor updates skip the critics' weight gradients).
 at::Tensor mlp(const at::Tensor& x, at::TensorList layers);
 
 // Every torch::nn::Linear inside `module` gets PyTorch's default, U(-1/sqrt(fan_in),

@@ -1,4 +1,4 @@
-#include "learn/linear.h"
+#include "learn/mlp.h"
 
 #include <oneapi/dnnl/dnnl.h>
 #include <torch/torch.h>
@@ -77,7 +77,8 @@ struct Mlp : torch::autograd::Function<Mlp> {
     auto saved = ctx->get_saved_variables();
     const size_t depth = saved.size() / 2;
     torch::autograd::variable_list out(1 + 2 * depth);
-    // layer k needs the gradient of its output if it or any layer below needs a gradient
+    // below[k]: layer k's input needs a gradient (it is x and x needs one, or a layer under k
+    // has a weight or bias that needs one)
     std::vector<bool> below(depth + 1, ctx->needs_input_grad(0));
     for (size_t k = 0; k < depth; ++k) {
       below[k + 1] =

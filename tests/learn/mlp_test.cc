@@ -1,4 +1,4 @@
-#include "learn/linear.h"
+#include "learn/mlp.h"
 
 #include <ATen/CPUGeneratorImpl.h>
 #include <gtest/gtest.h>
