@@ -1,7 +1,9 @@
-// SAC update time at batch 256 (256-256 networks, 39-D obs, 4-D actions) on 1 and 2 threads,
+// SAC update time at batch 256 (256-256 networks, 39-D obs, 4-D actions) on 1 and 2 cores,
 // beside the same update in Python/PyTorch (bench/sac_update.py, Debian's python3-torch) timed
-// in the same run; and, with --memory, the resident memory of a full 500k replay buffer with
-// two 1024-float frame embeddings and a 768-float feedback embedding per row.
+// in the same run. Our rows: 1 thread with both critics on it; 1 thread plus the second critic
+// on its own thread (sac.parallel_critics, lagea's default); 2 intra-op threads. Each is
+// compared with Python at as many cores; and, with --memory, the resident memory of a full 500k
+// replay buffer with two 1024-float frame embeddings and a 768-float feedback embedding per row.
 //
 //   build-*/bench/sac_update_bench [--blocks N] [--threads T]   timing table and ratio
 // The two sides take turns, one block of 20 updates each, N times (default 30), so that drift
@@ -39,8 +41,9 @@ constexpr int kBlock = 20;
 // Our update on synthetic replay rows; block(n) runs n updates and returns ms per update.
 class LibtorchSide {
  public:
-  LibtorchSide()
-      : buffer_(layout_, 10'000),
+  explicit LibtorchSide(bool parallel_critics)
+      : config_(with_parallel_critics(parallel_critics)),
+        buffer_(layout_, 10'000),
         sac_(config_, kObs, kAction, 0),
         batch_(layout_, config_.batch_size) {
     std::vector<float> obs(kObs), next(kObs), action(kAction);
@@ -64,6 +67,11 @@ class LibtorchSide {
   }
 
  private:
+  static learn::SacConfig with_parallel_critics(bool parallel) {
+    learn::SacConfig c;
+    c.parallel_critics = parallel;
+    return c;
+  }
   learn::SacConfig config_;
   learn::ReplayLayout layout_{kObs, kAction};
   learn::ReplayBuffer buffer_;
@@ -127,10 +135,13 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[mid] : 0.5 * (v[mid - 1] + v[mid]);
 }
 
-void compare(int threads, int blocks) {
+// One row: ours with `threads` intra-op threads (and with the second critic on its own thread
+// if `parallel_critics`) against Python with as many threads as ours uses cores.
+void compare(int threads, bool parallel_critics, int blocks) {
   learn::set_torch_threads(threads);
-  LibtorchSide ours;
-  PythonSide python(threads);
+  LibtorchSide ours(parallel_critics);
+  const int cores = threads + (parallel_critics ? 1 : 0);
+  PythonSide python(cores);
   std::vector<double> ours_ms, python_ms;
   for (int b = 0; b < blocks; ++b) {
     ours_ms.push_back(ours.block(kBlock));
@@ -139,8 +150,9 @@ void compare(int threads, int blocks) {
   double ours_median = median(ours_ms), python_median = median(python_ms);
   double ours_best = *std::min_element(ours_ms.begin(), ours_ms.end());
   double python_best = *std::min_element(python_ms.begin(), python_ms.end());
-  fmt::print("{:>8} {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f} {:>8.2f} {:>8.2f}\n", threads, ours_median,
-             ours_best, python_median, python_best, python_median / ours_median,
+  auto ours_label = fmt::format("{}{}", threads, parallel_critics ? " + critic" : "");
+  fmt::print("{:>12} {:>9.3f} {:>9.3f} {:>7} {:>9.3f} {:>9.3f} {:>8.2f} {:>8.2f}\n", ours_label,
+             ours_median, ours_best, cores, python_median, python_best, python_median / ours_median,
              python_best / ours_best);
   std::fflush(stdout);
 }
@@ -206,9 +218,12 @@ int main(int argc, char** argv) {
       "SAC update, batch 256, 256-256 MLPs: {} alternating blocks of {} updates per side, "
       "ms/update (OPENBLAS_CORETYPE={})\n",
       blocks, kBlock, kernels ? kernels : "unset: detected");
-  fmt::print("{:>8} {:>19} {:>19} {:>17}\n", "", "libtorch (ours)", "python3-torch", "ratio");
-  fmt::print("{:>8} {:>9} {:>9} {:>9} {:>9} {:>8} {:>8}\n", "threads", "median", "best", "median",
-             "best", "median", "best");
-  for (int threads : thread_counts) compare(threads, blocks);
+  fmt::print("{:>32} {:>27} {:>17}\n", "libtorch (ours)", "python3-torch", "ratio");
+  fmt::print("{:>12} {:>9} {:>9} {:>7} {:>9} {:>9} {:>8} {:>8}\n", "threads", "median", "best",
+             "threads", "median", "best", "median", "best");
+  for (int threads : thread_counts) {
+    compare(threads, /*parallel_critics=*/false, blocks);
+    if (threads == 1) compare(threads, /*parallel_critics=*/true, blocks);
+  }
   return 0;
 }

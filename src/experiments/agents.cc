@@ -32,8 +32,10 @@ void Agents::begin_update(const learn::Batch& batch) {
   if (relay_) relay_->begin(batch);
 }
 
-learn::SacStats Agents::update(const learn::Batch& batch, std::span<const float> reward) {
-  return relay_ ? relay_->update(main_, batch, reward) : main_.update(batch, reward);
+learn::SacStats Agents::update(const learn::Batch& batch, std::span<const float> reward,
+                               bool second_core_free) {
+  return relay_ ? relay_->update(main_, batch, reward, second_core_free)
+                : main_.update(batch, reward, second_core_free);
 }
 
 void Agents::save(learn::ArchiveWriter& out) const {

@@ -26,8 +26,10 @@ class Agents {
   // Starts what of the update needs no shaped reward (relay's plain agent, on its side thread);
   // `batch` must stay unchanged until update() returns.
   void begin_update(const learn::Batch& batch);
-  // One update of every agent on the batch: the main one on `reward`.
-  learn::SacStats update(const learn::Batch& batch, std::span<const float> reward);
+  // One update of every agent on the batch: the main one on `reward`. `second_core_free`: no
+  // other work of the run (head training) goes on meanwhile, so SAC's critics may share out.
+  learn::SacStats update(const learn::Batch& batch, std::span<const float> reward,
+                         bool second_core_free);
 
   // Seconds relay's plain agent has updated on its side thread (0 without one).
   double plain_busy_s() const { return relay_ ? relay_->side_busy_s() : 0.0; }

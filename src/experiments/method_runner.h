@@ -46,6 +46,8 @@ class MethodRunner {
   void finish(std::span<double> stats);
   // Waits for the head training, if any runs (before its batch goes away).
   void wait();
+  // Whether head training runs on the side thread now (between begin() and finish()).
+  bool training_heads() const { return side_running_; }
   // Seconds the head training has run beside SAC (0 when it runs in line).
   double side_busy_s() const { return side_ ? side_->busy_s() : 0.0; }
 

@@ -27,22 +27,22 @@ void RelayAgent::act(std::span<const float> obs, Rng& rng, std::span<float> acti
 
 void RelayAgent::begin(const learn::Batch& batch) {
   if (!side_) return;
-  side_->run([this, &batch] { plain_.update(batch, batch.reward); });
+  side_->run([this, &batch] { plain_.update(batch, batch.reward, /*second_core_free=*/false); });
   begun_ = true;
 }
 
 learn::SacStats RelayAgent::update(learn::Sac& main, const learn::Batch& batch,
-                                   std::span<const float> reward) {
+                                   std::span<const float> reward, bool second_core_free) {
   if (!side_) {
-    learn::SacStats s = main.update(batch, reward);
-    plain_.update(batch, batch.reward);
+    learn::SacStats s = main.update(batch, reward, second_core_free);
+    plain_.update(batch, batch.reward, second_core_free);
     return s;
   }
   LAGEA_CHECK(begun_);  // else the plain agent would miss this update
   begun_ = false;
   learn::SacStats s;
   try {
-    s = main.update(batch, reward);
+    s = main.update(batch, reward, /*second_core_free=*/false);  // the plain agent has it
   } catch (...) {
     try {
       side_->wait();

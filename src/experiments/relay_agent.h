@@ -33,8 +33,9 @@ class RelayAgent {
   // must stay unchanged until update() returns.
   void begin(const learn::Batch& batch);
   // Updates `main` on (batch, reward), and the plain agent unless begin() started it; waits.
-  learn::SacStats update(learn::Sac& main, const learn::Batch& batch,
-                         std::span<const float> reward);
+  // The plain agent on the side thread holds the second core, whatever `second_core_free` says.
+  learn::SacStats update(learn::Sac& main, const learn::Batch& batch, std::span<const float> reward,
+                         bool second_core_free);
 
   // Seconds the plain agent's updates have run beside the main agent's (0 in line).
   double side_busy_s() const { return side_ ? side_->busy_s() : 0.0; }

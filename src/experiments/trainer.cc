@@ -227,7 +227,10 @@ class Trainer {
       clock_.lap(Stage::kSample);
       method_.begin(batch_, state_.step, reward_, stats_);  // reward; heads start training
       clock_.lap(Stage::kReward);
-      learn::SacStats s = agents_.update(batch_, reward_);  // SAC; waits for the plain agent
+      // SAC; waits for the plain agent. Its critics may share out while no heads train and
+      // libtorch itself keeps to one thread.
+      bool second_core_free = !method_.training_heads() && config_.train.threads == 1;
+      learn::SacStats s = agents_.update(batch_, reward_, second_core_free);
       clock_.lap(Stage::kSac);
       method_.finish(stats_);  // heads done
       clock_.lap(Stage::kWaitHeads);

@@ -1,10 +1,14 @@
 #include "learn/mlp.h"
 
+#include <ATen/Parallel.h>
 #include <oneapi/dnnl/dnnl.h>
 #include <torch/torch.h>
 
 #include <atomic>
 #include <cmath>
+#include <future>
+#include <memory>
+#include <span>
 
 #include "core/error.h"
 
@@ -46,27 +50,78 @@ at::Tensor affine(const at::Tensor& x, const at::Tensor& weight, const at::Tenso
   return y;
 }
 
-// Saved for backward: each layer's input (x, then every hidden activation), then the weights.
-struct Mlp : torch::autograd::Function<Mlp> {
-  static at::Tensor forward(torch::autograd::AutogradContext* ctx, const at::Tensor& x_in,
-                            at::TensorList layers) {
-    const size_t depth = layers.size() / 2;
-    LAGEA_CHECK(depth >= 1 && layers.size() == 2 * depth);
-    LAGEA_CHECK(x_in.dim() == 2 && x_in.scalar_type() == at::kFloat);
-    std::vector<at::Tensor> saved{x_in.contiguous()}, weights;
-    at::Tensor y;
-    for (size_t k = 0; k < depth; ++k) {
-      if (k > 0) {
-        relu_in_place(y);
-        saved.push_back(y);  // the next layer's input
-      }
-      at::Tensor weight = layers[2 * k].contiguous();
-      LAGEA_CHECK(weight.dim() == 2 && weight.scalar_type() == at::kFloat &&
-                  saved.back().size(1) == weight.size(1));
-      y = affine(saved.back(), weight, layers[2 * k + 1]);
-      weights.push_back(weight);
+// One MLP's forward pass. `saved` gets what its backward needs: each layer's input (x, then
+// every hidden activation), then the weights.
+at::Tensor forward_layers(const at::Tensor& x_in, at::TensorList layers,
+                          std::vector<at::Tensor>& saved) {
+  const size_t depth = layers.size() / 2;
+  LAGEA_CHECK(depth >= 1 && layers.size() == 2 * depth);
+  LAGEA_CHECK(x_in.dim() == 2 && x_in.scalar_type() == at::kFloat);
+  saved = {x_in.contiguous()};
+  std::vector<at::Tensor> weights;
+  at::Tensor y;
+  for (size_t k = 0; k < depth; ++k) {
+    if (k > 0) {
+      relu_in_place(y);
+      saved.push_back(y);  // the next layer's input
     }
-    saved.insert(saved.end(), weights.begin(), weights.end());
+    at::Tensor weight = layers[2 * k].contiguous();
+    LAGEA_CHECK(weight.dim() == 2 && weight.scalar_type() == at::kFloat &&
+                saved.back().size(1) == weight.size(1));
+    y = affine(saved.back(), weight, layers[2 * k + 1]);
+    weights.push_back(weight);
+  }
+  saved.insert(saved.end(), weights.begin(), weights.end());
+  return y;
+}
+
+// The backward pass of forward_layers from its `saved` tensors and the output's gradient dy.
+// Returns the gradients of x, W1, b1, W2, ... where needs[i] asks for one (others undefined).
+torch::autograd::variable_list backward_layers(std::span<const at::Tensor> saved,
+                                               const std::vector<bool>& needs, at::Tensor dy) {
+  const size_t depth = saved.size() / 2;
+  torch::autograd::variable_list out(1 + 2 * depth);
+  // below[k]: layer k's input needs a gradient (it is x and x needs one, or a layer under k
+  // has a weight or bias that needs one)
+  std::vector<bool> below(depth + 1, needs[0]);
+  for (size_t k = 0; k < depth; ++k) {
+    below[k + 1] = below[k] || needs[1 + 2 * k] || needs[2 + 2 * k];
+  }
+  dy = dy.contiguous();
+  for (size_t k = depth; k-- > 0;) {
+    const at::Tensor& input = saved[k];
+    const at::Tensor& weight = saved[depth + k];
+    int64_t rows = input.size(0), in = input.size(1), units = weight.size(0);
+    if (needs[1 + 2 * k]) {
+      out[1 + 2 * k] = at::empty({units, in}, weight.options());  // dL/dW = dy^T input
+      gemm('T', 'N', units, in, rows, dy, input, 0.0f, out[1 + 2 * k]);
+    }
+    if (needs[2 + 2 * k]) out[2 + 2 * k] = dy.sum(0);
+    if (!below[k]) break;
+    at::Tensor dx = at::empty({rows, in}, input.options());  // dL/dinput = dy W
+    gemm('N', 'N', rows, in, units, dy, weight, 0.0f, dx);
+    if (k == 0) {
+      out[0] = dx;
+      break;
+    }
+    relu_grad_in_place(dx, input);
+    dy = dx;
+  }
+  return out;
+}
+
+// needs_input_grad of inputs first .. first + count - 1, with x's (input 0) in front.
+std::vector<bool> needs_of(torch::autograd::AutogradContext* ctx, size_t first, size_t count) {
+  std::vector<bool> needs{ctx->needs_input_grad(0)};
+  for (size_t i = first; i < first + count; ++i) needs.push_back(ctx->needs_input_grad(i));
+  return needs;
+}
+
+struct Mlp : torch::autograd::Function<Mlp> {
+  static at::Tensor forward(torch::autograd::AutogradContext* ctx, const at::Tensor& x,
+                            at::TensorList layers) {
+    std::vector<at::Tensor> saved;
+    at::Tensor y = forward_layers(x, layers, saved);
     ctx->save_for_backward(saved);
     return y;
   }
@@ -75,35 +130,65 @@ struct Mlp : torch::autograd::Function<Mlp> {
   static torch::autograd::variable_list backward(torch::autograd::AutogradContext* ctx,
                                                  torch::autograd::variable_list grads) {
     auto saved = ctx->get_saved_variables();
-    const size_t depth = saved.size() / 2;
-    torch::autograd::variable_list out(1 + 2 * depth);
-    // below[k]: layer k's input needs a gradient (it is x and x needs one, or a layer under k
-    // has a weight or bias that needs one)
-    std::vector<bool> below(depth + 1, ctx->needs_input_grad(0));
-    for (size_t k = 0; k < depth; ++k) {
-      below[k + 1] =
-          below[k] || ctx->needs_input_grad(1 + 2 * k) || ctx->needs_input_grad(2 + 2 * k);
+    return backward_layers(saved, needs_of(ctx, 1, saved.size()), grads[0]);
+  }
+};
+
+// Runs `here` on the calling thread and `there` on libtorch's inter-op pool at the same time
+// (at::launch carries grad mode and the other thread-local state over; the pool's threads take
+// the intra-op thread count set_torch_threads set); returns when both are done.
+template <class Here, class There>
+void run_both(Here&& here, There&& there) {
+  auto promise = std::make_shared<std::promise<void>>();
+  auto done = promise->get_future();
+  at::launch([promise, &there] {
+    try {
+      there();
+      promise->set_value();
+    } catch (...) {
+      promise->set_exception(std::current_exception());
     }
-    at::Tensor dy = grads[0].contiguous();
-    for (size_t k = depth; k-- > 0;) {
-      const at::Tensor& input = saved[k];
-      const at::Tensor& weight = saved[depth + k];
-      int64_t rows = input.size(0), in = input.size(1), units = weight.size(0);
-      if (ctx->needs_input_grad(1 + 2 * k)) {
-        out[1 + 2 * k] = at::empty({units, in}, weight.options());  // dL/dW = dy^T input
-        gemm('T', 'N', units, in, rows, dy, input, 0.0f, out[1 + 2 * k]);
-      }
-      if (ctx->needs_input_grad(2 + 2 * k)) out[2 + 2 * k] = dy.sum(0);
-      if (!below[k]) break;
-      at::Tensor dx = at::empty({rows, in}, input.options());  // dL/dinput = dy W
-      gemm('N', 'N', rows, in, units, dy, weight, 0.0f, dx);
-      if (k == 0) {
-        out[0] = dx;
-        break;
-      }
-      relu_grad_in_place(dx, input);
-      dy = dx;
-    }
+  });
+  try {
+    here();
+  } catch (...) {
+    done.wait();  // `there` refers to the caller's stack
+    throw;
+  }
+  done.get();
+}
+
+// Two MLPs of one depth on one input, each on its own thread: layers = the first's, then the
+// second's. Saved: the first's forward_layers tensors, then the second's.
+struct TwinMlp : torch::autograd::Function<TwinMlp> {
+  static at::Tensor forward(torch::autograd::AutogradContext* ctx, const at::Tensor& x,
+                            at::TensorList layers) {
+    const size_t half = layers.size() / 2;
+    LAGEA_CHECK(layers.size() == 2 * half);
+    std::vector<at::Tensor> saved_a, saved_b;
+    at::Tensor y_a, y_b;
+    run_both([&] { y_a = forward_layers(x, layers.slice(0, half), saved_a); },
+             [&] { y_b = forward_layers(x, layers.slice(half), saved_b); });
+    saved_a.insert(saved_a.end(), saved_b.begin(), saved_b.end());
+    ctx->save_for_backward(saved_a);
+    return at::stack({y_a, y_b});
+  }
+
+  // Input 0 is x, 1 .. half the first MLP's layers, half + 1 .. 2 half the second's. x's
+  // gradient is the sum of both MLPs' (as the engine sums them for two separate nodes).
+  static torch::autograd::variable_list backward(torch::autograd::AutogradContext* ctx,
+                                                 torch::autograd::variable_list grads) {
+    auto saved = ctx->get_saved_variables();
+    const size_t half = saved.size() / 2;
+    std::span<const at::Tensor> all(saved);
+    // on this thread: needs_input_grad reads the engine's thread-local graph task
+    auto needs_a = needs_of(ctx, 1, half), needs_b = needs_of(ctx, 1 + half, half);
+    torch::autograd::variable_list a, b;
+    run_both([&] { a = backward_layers(all.first(half), needs_a, grads[0][0]); },
+             [&] { b = backward_layers(all.last(half), needs_b, grads[0][1]); });
+    torch::autograd::variable_list out{a[0].defined() ? a[0] + b[0] : at::Tensor()};
+    out.insert(out.end(), a.begin() + 1, a.end());
+    out.insert(out.end(), b.begin() + 1, b.end());
     return out;
   }
 };
@@ -111,6 +196,15 @@ struct Mlp : torch::autograd::Function<Mlp> {
 }  // namespace
 
 at::Tensor mlp(const at::Tensor& x, at::TensorList layers) { return Mlp::apply(x, layers); }
+
+at::Tensor twin_mlp(const at::Tensor& x, at::TensorList first, at::TensorList second,
+                    bool parallel) {
+  LAGEA_CHECK(first.size() == second.size());
+  if (!parallel) return at::stack({mlp(x, first), mlp(x, second)});
+  std::vector<at::Tensor> layers(first.begin(), first.end());
+  layers.insert(layers.end(), second.begin(), second.end());
+  return TwinMlp::apply(x, at::TensorList(layers));  // a vector would not count as inputs
+}
 
 int64_t gemm_multiply_adds() { return multiply_adds.load(std::memory_order_relaxed); }
 

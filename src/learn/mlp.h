@@ -22,6 +22,13 @@ namespace lagea::learn {
 // the graph task needs (actor updates skip the critics' weight gradients).
 at::Tensor mlp(const at::Tensor& x, at::TensorList layers);
 
+// Two MLPs of the same depth on one input, (2 x B x out): stack({mlp(x, first), mlp(x, second)}),
+// bit for bit. With `parallel` the second runs on libtorch's inter-op thread while the caller runs
+// the first, forward and backward (one autograd node for both): SAC's twin critics are
+// independent, so the second core can take one of them.
+at::Tensor twin_mlp(const at::Tensor& x, at::TensorList first, at::TensorList second,
+                    bool parallel);
+
 // Every torch::nn::Linear inside `module` gets PyTorch's default, U(-1/sqrt(fan_in),
 // 1/sqrt(fan_in)) for weights and biases, drawn from the caller's generator (runs are reproducible
 // from their seed, no global RNG).

@@ -27,9 +27,10 @@ struct MlpImpl : torch::nn::Module {
       : l1(register_module("l1", torch::nn::Linear(in, hidden))),
         l2(register_module("l2", torch::nn::Linear(hidden, hidden))),
         l3(register_module("l3", torch::nn::Linear(hidden, out))) {}
-  torch::Tensor forward(const torch::Tensor& x) {
-    return mlp(x, {l1->weight, l1->bias, l2->weight, l2->bias, l3->weight, l3->bias});
+  std::vector<torch::Tensor> layers() const {
+    return {l1->weight, l1->bias, l2->weight, l2->bias, l3->weight, l3->bias};
   }
+  torch::Tensor forward(const torch::Tensor& x) { return mlp(x, layers()); }
   torch::nn::Linear l1, l2, l3;
 };
 TORCH_MODULE(Mlp);
@@ -45,16 +46,16 @@ struct ActorImpl : torch::nn::Module {
 };
 TORCH_MODULE(Actor);
 
-// (obs, action) -> Q of both critics, (2 x B x 1).
+// (obs, action) -> Q of both critics, (2 x B x 1); with `parallel` each on its own thread.
 struct TwinCriticImpl : torch::nn::Module {
   TwinCriticImpl(int obs_dim, int action_dim, int hidden)
       : q1(register_module("q1", Mlp(obs_dim + action_dim, hidden, 1))),
         q2(register_module("q2", Mlp(obs_dim + action_dim, hidden, 1))) {}
   torch::Tensor forward(const torch::Tensor& obs, const torch::Tensor& action) {
-    auto x = torch::cat({obs, action}, 1);
-    return torch::stack({q1(x), q2(x)});
+    return twin_mlp(torch::cat({obs, action}, 1), q1->layers(), q2->layers(), parallel);
   }
   Mlp q1, q2;
+  bool parallel = false;
 };
 TORCH_MODULE(TwinCritic);
 
@@ -151,8 +152,9 @@ struct Sac::Impl {
     return {torch::tanh(u), (gauss - squash).sum(1, /*keepdim=*/true)};
   }
 
-  SacStats update(const Batch& b, std::span<const float> reward_in) {
+  SacStats update(const Batch& b, std::span<const float> reward_in, bool second_core_free) {
     LAGEA_CHECK(static_cast<int>(reward_in.size()) == b.size);
+    critic->parallel = target_critic->parallel = config.parallel_critics && second_core_free;
     const int64_t n = b.size;
     auto obs = view(b.obs, n), action = view(b.action, n), next_obs = view(b.next_obs, n);
     auto reward = torch::from_blob(const_cast<float*>(reward_in.data()), {n, 1});
@@ -225,8 +227,8 @@ void Sac::act(std::span<const float> obs, bool deterministic, std::span<float> a
   std::copy_n(a.data_ptr<float>(), action.size(), action.data());
 }
 
-SacStats Sac::update(const Batch& batch, std::span<const float> reward) {
-  return impl_->update(batch, reward);
+SacStats Sac::update(const Batch& batch, std::span<const float> reward, bool second_core_free) {
+  return impl_->update(batch, reward, second_core_free);
 }
 
 void Sac::save(ArchiveWriter& out, const std::string& prefix) const {

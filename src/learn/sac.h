@@ -30,6 +30,7 @@ struct SacConfig {
   double target_entropy_scale = 0.5;
   double min_std = 1e-3;
   int batch_size = 256;
+  bool parallel_critics = true;
 
   template <class V>
   void visit(V& v) {
@@ -46,6 +47,9 @@ struct SacConfig {
     v("min_std", min_std,
       "std = softplus(.) + min_std keeps the policy Gaussian proper (reference)", above(0));
     v("batch_size", batch_size, "transitions per update (reference)", at_least(1));
+    v("parallel_critics", parallel_critics,
+      "the twin critics on two threads when the run leaves the second core free (plain SAC, "
+      "LIV): the same numbers, ~15-20 % off an update here");
   }
 };
 
@@ -71,7 +75,9 @@ class Sac {
   void act(std::span<const float> obs, bool deterministic, std::span<float> action);
   // One gradient step of critics, actor and temperature, then the target update. `reward`
   // (batch.size) replaces batch.reward so that reward shaping decides what the critic sees.
-  SacStats update(const Batch& batch, std::span<const float> reward);
+  // With parallel_critics, the second critic takes the second core when the caller says it is
+  // free (nothing else of the run works during this update); a lone SAC has it.
+  SacStats update(const Batch& batch, std::span<const float> reward, bool second_core_free = true);
 
   // Networks, optimiser states, log alpha and generator state, as records named prefix + "...".
   void save(ArchiveWriter& out, const std::string& prefix) const;

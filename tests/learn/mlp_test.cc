@@ -94,6 +94,46 @@ TEST(Mlp, DeepIsLayerByLayerBitForBit) {
   }
 }
 
+// twin_mlp on two threads is stack({mlp, mlp}) bit for bit: output and gradients, for the
+// critic update (both MLPs' weights), the actor update (x only) and all at once.
+TEST(Mlp, TwinIsTwoStackedBitForBit) {
+  auto gen = at::make_generator<at::CPUGeneratorImpl>(6);
+  auto draw = [&](at::IntArrayRef shape) { return at::empty(shape).normal_(0.0, 0.5, gen); };
+  const at::Tensor x = draw({64, 43}), upstream = draw({2, 64, 1});
+  std::vector<at::Tensor> layers;  // the first MLP's W1, b1, W2, b2, then the second's
+  for (int net = 0; net < 2; ++net) {
+    for (auto shape : {std::vector<int64_t>{32, 43}, {32}, {1, 32}, {1}})
+      layers.push_back(draw(shape));
+  }
+  for (auto [x_needs, layers_need] : {std::pair{false, true}, {true, false}, {true, true}}) {
+    auto leaves = [&] {
+      std::vector<at::Tensor> v{x.clone().requires_grad_(x_needs)};
+      for (const auto& l : layers) v.push_back(l.clone().requires_grad_(layers_need));
+      return v;
+    };
+    auto a = leaves(), b = leaves();
+    auto first = [](const std::vector<at::Tensor>& v) {
+      return std::vector<at::Tensor>(v.begin() + 1, v.begin() + 5);
+    };
+    auto second = [](const std::vector<at::Tensor>& v) {
+      return std::vector<at::Tensor>(v.begin() + 5, v.end());
+    };
+    at::Tensor parallel = twin_mlp(a[0], first(a), second(a), /*parallel=*/true);
+    at::Tensor stacked = torch::stack({mlp(b[0], first(b)), mlp(b[0], second(b))});
+    EXPECT_TRUE(torch::equal(parallel, stacked));
+    std::vector<at::Tensor> wanted_a, wanted_b;
+    for (size_t i = 0; i < a.size(); ++i) {
+      if (a[i].requires_grad()) wanted_a.push_back(a[i]), wanted_b.push_back(b[i]);
+    }
+    auto grads_a = torch::autograd::grad({(parallel * upstream).sum()}, wanted_a);
+    auto grads_b = torch::autograd::grad({(stacked * upstream).sum()}, wanted_b);
+    ASSERT_EQ(grads_a.size(), grads_b.size());
+    for (size_t i = 0; i < grads_a.size(); ++i) {
+      EXPECT_TRUE(torch::equal(grads_a[i], grads_b[i])) << "gradient " << i;
+    }
+  }
+}
+
 TEST(Linear, InitUniformDrawsFromTheCallersGenerator) {
   auto make = [] { return torch::nn::Sequential(torch::nn::Linear(10, 5)); };
   auto a = make(), b = make(), c = make();

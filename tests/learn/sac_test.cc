@@ -98,6 +98,18 @@ TEST(Sac, SameSeedSameParametersOtherSeedOther) {
   EXPECT_EQ(a.parameters(), b.parameters());
 }
 
+// The twin critics on two threads compute what one thread does, bit for bit.
+TEST(Sac, ParallelCriticsChangeNoNumber) {
+  set_torch_threads(1);
+  SacConfig serial = small_config(), parallel = small_config();
+  serial.parallel_critics = false;
+  parallel.parallel_critics = true;
+  Sac a(serial, 4, 2, 1), b(parallel, 4, 2, 1);
+  train(a, 300, 100, 5);
+  train(b, 300, 100, 5);
+  EXPECT_EQ(a.parameters(), b.parameters());
+}
+
 TEST(Sac, CheckpointContinuesBitIdentically) {
   set_torch_threads(1);
   auto path = (std::filesystem::temp_directory_path() / "lagea_sac_test.ckpt").string();
