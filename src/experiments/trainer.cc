@@ -1,6 +1,7 @@
 #include "experiments/trainer.h"
 
 #include <fmt/format.h>
+#include <sched.h>
 
 #include <algorithm>
 #include <chrono>
@@ -94,6 +95,12 @@ double checkpoint_wall_s(const RunDir& dir) {
   return std::strtod(read_file(dir.checkpoint_wall_s()).c_str(), nullptr);
 }
 
+// CPUs this process may run on: a Slurm task's or taskset's share, not the machine's cores.
+int usable_cpus() {
+  cpu_set_t set;
+  return sched_getaffinity(0, sizeof set, &set) == 0 ? CPU_COUNT(&set) : 1;
+}
+
 class Trainer {
  public:
   Trainer(TrainOptions& o)
@@ -111,7 +118,8 @@ class Trainer {
         agents_(config_, env_->obs_dim(), env_->action_dim(), method_.method().relay()),
         action_(env_->action_dim()),
         rng_(stream_rng(config_.env.seed, RngStream::kLoop)),
-        progress_(o.out, config_.train.steps, config_.train.warmup) {
+        progress_(o.out, config_.train.steps, config_.train.warmup),
+        spare_cpu_(config_.train.threads == 1 && usable_cpus() >= 2) {
     state_.episode_stats.assign(stats_.size(), 0.0);
   }
   // An update that threw may leave the head training running on batch_, a later member.
@@ -227,10 +235,8 @@ class Trainer {
       clock_.lap(Stage::kSample);
       method_.begin(batch_, state_.step, reward_, stats_);  // reward; heads start training
       clock_.lap(Stage::kReward);
-      // SAC; waits for the plain agent. Its critics may share out while no heads train and
-      // libtorch itself keeps to one thread.
-      bool second_core_free = !method_.training_heads() && config_.train.threads == 1;
-      learn::SacStats s = agents_.update(batch_, reward_, second_core_free);
+      // SAC; waits for the plain agent. Its critics may share out while no heads train.
+      learn::SacStats s = agents_.update(batch_, reward_, spare_cpu_ && !method_.training_heads());
       clock_.lap(Stage::kSac);
       method_.finish(stats_);  // heads done
       clock_.lap(Stage::kWaitHeads);
@@ -377,6 +383,7 @@ class Trainer {
   Clock::time_point session_start_, episode_start_;
   double wall_before_ = 0;  // wall time of earlier sessions of this run
   int64_t resumed_from_ = 0;
+  bool spare_cpu_;  // libtorch keeps to one thread and the process may use a second CPU
 };
 
 }  // namespace
