@@ -1,7 +1,8 @@
 // SAC update time at batch 256 (256-256 networks, 39-D obs, 4-D actions) on 1 and 2 cores,
 // beside the same update in Python/PyTorch (bench/sac_update.py, Debian's python3-torch) timed
 // in the same run. Our rows: 1 thread with both critics on it; 1 thread plus the second critic
-// on its own thread (sac.parallel_critics, lagea's default); 2 intra-op threads. Each is
+// on its own thread (sac.parallel_critics: what training does when nothing else of the run needs
+// the second core); 2 intra-op threads. Each is
 // compared with Python at as many cores; and, with --memory, the resident memory of a full 500k
 // replay buffer with two 1024-float frame embeddings and a 768-float feedback embedding per row.
 //

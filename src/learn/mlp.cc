@@ -129,7 +129,7 @@ struct Mlp : torch::autograd::Function<Mlp> {
   // Input i of the node: 0 is x, 1 + 2k is layer k's weight, 2 + 2k its bias.
   static torch::autograd::variable_list backward(torch::autograd::AutogradContext* ctx,
                                                  torch::autograd::variable_list grads) {
-    auto saved = ctx->get_saved_variables();
+    auto saved = ctx->get_saved_variables();  // depth inputs + depth weights = 2 depth
     return backward_layers(saved, needs_of(ctx, 1, saved.size()), grads[0]);
   }
 };
