@@ -2,9 +2,11 @@
 // beside the same update in Python/PyTorch (bench/sac_update.py, Debian's python3-torch) timed
 // in the same run. Our rows: 1 thread with both critics on it; 1 thread plus the second critic
 // on its own thread (sac.parallel_critics: what training does when nothing else of the run needs
-// the second core); 2 intra-op threads. Each is
-// compared with Python at as many cores; and, with --memory, the resident memory of a full 500k
-// replay buffer with two 1024-float frame embeddings and a 768-float feedback embedding per row.
+// the second core); 2 intra-op threads; and the first two again with sac.bf16_gemm (bfloat16
+// GEMM operands; Python stays float32, so that ratio is the opt-in's against the float
+// reference). Each is compared with Python at as many cores; and, with --memory, the resident
+// memory of a full 500k replay buffer with two 1024-float frame embeddings and a 768-float feedback
+// embedding per row.
 //
 //   build-*/bench/sac_update_bench [--blocks N] [--threads T]   timing table and ratio
 // The two sides take turns, one block of 20 updates each, N times (default 30), so that drift
@@ -42,8 +44,8 @@ constexpr int kBlock = 20;
 // Our update on synthetic replay rows; block(n) runs n updates and returns ms per update.
 class LibtorchSide {
  public:
-  explicit LibtorchSide(bool parallel_critics)
-      : config_(with_parallel_critics(parallel_critics)),
+  explicit LibtorchSide(const learn::SacConfig& config)
+      : config_(config),
         buffer_(layout_, 10'000),
         sac_(config_, kObs, kAction, 0),
         batch_(layout_, config_.batch_size) {
@@ -68,11 +70,6 @@ class LibtorchSide {
   }
 
  private:
-  static learn::SacConfig with_parallel_critics(bool parallel) {
-    learn::SacConfig c;
-    c.parallel_critics = parallel;
-    return c;
-  }
   learn::SacConfig config_;
   learn::ReplayLayout layout_{kObs, kAction};
   learn::ReplayBuffer buffer_;
@@ -137,10 +134,14 @@ double median(std::vector<double> v) {
 }
 
 // One row: ours with `threads` intra-op threads (and with the second critic on its own thread
-// if `parallel_critics`) against Python with as many threads as ours uses cores.
-void compare(int threads, bool parallel_critics, int blocks) {
+// if `parallel_critics`, bfloat16 GEMM operands if `bf16`) against Python with as many threads
+// as ours uses cores.
+void compare(int threads, bool parallel_critics, bool bf16, int blocks) {
   learn::set_torch_threads(threads);
-  LibtorchSide ours(parallel_critics);
+  learn::SacConfig config;
+  config.parallel_critics = parallel_critics;
+  config.bf16_gemm = bf16;
+  LibtorchSide ours(config);
   const int cores = threads + (parallel_critics ? 1 : 0);
   PythonSide python(cores);
   std::vector<double> ours_ms, python_ms;
@@ -151,8 +152,9 @@ void compare(int threads, bool parallel_critics, int blocks) {
   double ours_median = median(ours_ms), python_median = median(python_ms);
   double ours_best = *std::min_element(ours_ms.begin(), ours_ms.end());
   double python_best = *std::min_element(python_ms.begin(), python_ms.end());
-  auto ours_label = fmt::format("{}{}", threads, parallel_critics ? " + critic" : "");
-  fmt::print("{:>12} {:>9.3f} {:>9.3f} {:>7} {:>9.3f} {:>9.3f} {:>8.2f} {:>8.2f}\n", ours_label,
+  auto ours_label =
+      fmt::format("{}{}{}", threads, parallel_critics ? " + critic" : "", bf16 ? " bf16" : "");
+  fmt::print("{:>15} {:>9.3f} {:>9.3f} {:>7} {:>9.3f} {:>9.3f} {:>8.2f} {:>8.2f}\n", ours_label,
              ours_median, ours_best, cores, python_median, python_best, python_median / ours_median,
              python_best / ours_best);
   std::fflush(stdout);
@@ -219,12 +221,16 @@ int main(int argc, char** argv) {
       "SAC update, batch 256, 256-256 MLPs: {} alternating blocks of {} updates per side, "
       "ms/update (OPENBLAS_CORETYPE={})\n",
       blocks, kBlock, kernels ? kernels : "unset: detected");
-  fmt::print("{:>32} {:>27} {:>17}\n", "libtorch (ours)", "python3-torch", "ratio");
-  fmt::print("{:>12} {:>9} {:>9} {:>7} {:>9} {:>9} {:>8} {:>8}\n", "threads", "median", "best",
+  fmt::print("{:>35} {:>27} {:>17}\n", "libtorch (ours)", "python3-torch", "ratio");
+  fmt::print("{:>15} {:>9} {:>9} {:>7} {:>9} {:>9} {:>8} {:>8}\n", "threads", "median", "best",
              "threads", "median", "best", "median", "best");
   for (int threads : thread_counts) {
-    compare(threads, /*parallel_critics=*/false, blocks);
-    if (threads == 1) compare(threads, /*parallel_critics=*/true, blocks);
+    compare(threads, /*parallel_critics=*/false, /*bf16=*/false, blocks);
+    if (threads == 1) {
+      compare(threads, /*parallel_critics=*/true, /*bf16=*/false, blocks);
+      compare(threads, /*parallel_critics=*/false, /*bf16=*/true, blocks);
+      compare(threads, /*parallel_critics=*/true, /*bf16=*/true, blocks);
+    }
   }
   return 0;
 }

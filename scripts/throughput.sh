@@ -6,7 +6,8 @@
 # Only episodes with updates count (the warm-up's are dropped), so the numbers are the update
 # phase's, which is what a long run's wall time is made of.
 #   bash scripts/throughput.sh [TASK] [STEPS] [TRAIN FLAGS...]   (default: reach, 6000 steps)
-# Extra flags go to every `lagea train` run, e.g. --set train.overlap_heads=false.
+# Extra flags go to every `lagea train` run, e.g. --set train.overlap_heads=false; with
+# --set sac.bf16_gemm=true the floor uses the bfloat16 layer's rate (BM_LinearBf16).
 # METHODS="sac lagea" picks the methods (default: sac furl lagea).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,15 +19,17 @@ read -r -a methods <<<"${METHODS:-sac furl lagea}"
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 echo "== $task, $steps steps (1000 warm-up), $(date -u +%F), $(nproc) cores; load before: $(cut -d' ' -f1 /proc/loadavg)"
-./build/bench/gemm_bench --benchmark_format=json --benchmark_filter='BM_Linear/256' >"$out/gemm.json"
+gemm=BM_Linear
+[[ " ${extra[*]} " == *"sac.bf16_gemm=true"* ]] && gemm=BM_LinearBf16
+./build/bench/gemm_bench --benchmark_format=json --benchmark_filter="$gemm/256" >"$out/gemm.json"
 for method in "${methods[@]}"; do
   "$lagea" train --task "$task" --variant fixed --method "$method" --steps "$steps" \
     --set train.warmup=1000 --set eval.every=1000000 --set train.checkpoint_every=1000000 \
     --run-dir "$out/$method" "${extra[@]}" >/dev/null
 done
-python3 - "$out" "${methods[@]}" <<'EOF'
+python3 - "$out" "$gemm" "${methods[@]}" <<'EOF'
 import csv, json, math, sys
-out, methods = sys.argv[1], sys.argv[2:]
+out, gemm, methods = sys.argv[1], sys.argv[2], sys.argv[3:]
 gmacs = json.load(open(f"{out}/gemm.json"))["benchmarks"][0]["GMAC/s"]
 cores = 2
 table = {}
@@ -40,7 +43,7 @@ for m in methods:
     floor_ms = macs / (gmacs * 1e9) * 1000 / cores
     table[m] = {"sps": mean("sps"), "episodes": len(rows), "macs": macs, "floor": floor_ms,
                 **{c[5:-3]: mean(c) for c in cols}}
-print(f"GEMM rate (learn::mlp, one 256x256x256 layer, 1 thread): {gmacs:.1f} GMAC/s")
+print(f"GEMM rate ({gemm}: learn::mlp, one 256x256x256 layer, 1 thread): {gmacs:.1f} GMAC/s")
 print(f"{'':24s}" + "".join(f"{m:>10s}" for m in methods))
 def line(name, key, fmt="{:10.2f}"):
     print(f"{name:24s}" + "".join(fmt.format(table[m][key]) for m in methods))

@@ -39,8 +39,10 @@ struct FitConfig {
   int probe_episodes = 3;  // held-out probe seeds: probe_seed .. probe_seed + probe_episodes - 1
   int64_t probe_seed = 0;  // probe-encoder's default seeds, so its numbers reproduce the metadata
   FittedNetworkConfig network;
-  int steps = 2000;
-  int batch = 32;               // expert transitions per update (and as many random ones)
+  // 4000 updates of 16 (same frames as 2000 of 32): MT10 mean Spearman 0.876 -> 0.895, AUC
+  // 0.936 -> 0.961 (docs/encoders.md)
+  int steps = 4000;
+  int batch = 16;               // expert transitions per update (and as many random ones)
   double learning_rate = 3e-3;  // from scratch, not LIV's fine-tuning 1e-5 (measured on reach)
   bool decay = true;            // step size falls linearly to 0: MT10 mean Spearman 0.835 -> 0.876
   double gamma = 0.98;          // LIV's/VIP's discount

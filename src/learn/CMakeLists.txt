@@ -1,5 +1,5 @@
 find_package(ZLIB REQUIRED)
-add_library(lagea_learn adam_state.cc archive.cc fused_updates.cc mlp.cc replay_buffer.cc sac.cc)
+add_library(lagea_learn adam_state.cc archive.cc bf16_gemm.cc fused_updates.cc mlp.cc replay_buffer.cc sac.cc)
 # sqrt vectorises without errno; a multiply-add is fused only where the code says std::fma
 set_source_files_properties(fused_updates.cc PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off"
                             SKIP_PRECOMPILE_HEADERS ON)

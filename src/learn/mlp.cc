@@ -11,20 +11,33 @@
 #include <span>
 
 #include "core/error.h"
+#include "learn/bf16_gemm.h"
 
 namespace lagea::learn {
 namespace {
 
 std::atomic<int64_t> multiply_adds{0};
 
-// Row-major C = A op(B)-style product, C (m x n), beta 0 overwrites C and 1 adds to it.
+// Row-major C = op(A) op(B), C (m x n) float, beta 0 overwrites C and 1 adds to it. A and B are
+// both float or both bfloat16 (sums in float either way).
 void gemm(char trans_a, char trans_b, int64_t m, int64_t n, int64_t k, const at::Tensor& a,
           const at::Tensor& b, float beta, at::Tensor& c) {
-  int64_t lda = trans_a == 'N' ? k : m, ldb = trans_b == 'N' ? n : k;
-  dnnl_status_t status = dnnl_sgemm(trans_a, trans_b, m, n, k, 1.0f, a.data_ptr<float>(), lda,
-                                    b.data_ptr<float>(), ldb, beta, c.data_ptr<float>(), n);
-  LAGEA_CHECK(status == dnnl_success);
+  if (a.scalar_type() == at::kBFloat16) {
+    LAGEA_CHECK(b.scalar_type() == at::kBFloat16);
+    bf16_gemm(trans_a, trans_b, m, n, k, a.data_ptr<at::BFloat16>(), b.data_ptr<at::BFloat16>(),
+              beta, c.data_ptr<float>());
+  } else {
+    int64_t lda = trans_a == 'N' ? k : m, ldb = trans_b == 'N' ? n : k;
+    dnnl_status_t status = dnnl_sgemm(trans_a, trans_b, m, n, k, 1.0f, a.data_ptr<float>(), lda,
+                                      b.data_ptr<float>(), ldb, beta, c.data_ptr<float>(), n);
+    LAGEA_CHECK(status == dnnl_success);
+  }
   multiply_adds.fetch_add(m * n * k, std::memory_order_relaxed);
+}
+
+// The GEMM operand of a float tensor: itself, or rounded to bfloat16 (to nearest even).
+at::Tensor operand(const at::Tensor& x, GemmPrecision precision) {
+  return precision == GemmPrecision::bf16 ? x.to(at::kBFloat16).contiguous() : x.contiguous();
 }
 
 // h = max(h, 0) in place, as torch::relu keeps a NaN (and a -0.0).
@@ -34,40 +47,42 @@ void relu_in_place(at::Tensor& h) {
 }
 
 // d = 0 where the ReLU's output h is not positive (torch's threshold_backward at 0), in place.
+// Rounding to bfloat16 keeps the sign, and zero stays zero, so h may be either.
+template <class T>
 void relu_grad_in_place(at::Tensor& d, const at::Tensor& h) {
   float* g = d.data_ptr<float>();
-  const float* p = h.data_ptr<float>();
-  for (int64_t i = 0, n = d.numel(); i < n; ++i) g[i] = p[i] <= 0 ? 0.0f : g[i];
+  const T* p = h.data_ptr<T>();
+  for (int64_t i = 0, n = d.numel(); i < n; ++i) g[i] = float(p[i]) <= 0 ? 0.0f : g[i];
 }
 
 // y = x W^T + b: the bias in every row, then the GEMM adds to it (a fresh tensor: with one row,
 // expand() would be the bias itself, and the GEMM would write into it).
 at::Tensor affine(const at::Tensor& x, const at::Tensor& weight, const at::Tensor& bias) {
   int64_t rows = x.size(0), in = x.size(1), out = weight.size(0);
-  at::Tensor y = at::empty({rows, out}, x.options());
+  at::Tensor y = at::empty({rows, out}, x.options().dtype(at::kFloat));
   y.copy_(bias.expand({rows, out}));
   gemm('N', 'T', rows, out, in, x, weight, 1.0f, y);
   return y;
 }
 
-// One MLP's forward pass. `saved` gets what its backward needs: each layer's input (x, then
-// every hidden activation), then the weights.
-at::Tensor forward_layers(const at::Tensor& x_in, at::TensorList layers,
+// One MLP's forward pass. `saved` gets what its backward needs, as the GEMMs' operands (float
+// or bfloat16): each layer's input (x, then every hidden activation), then the weights.
+at::Tensor forward_layers(const at::Tensor& x_in, at::TensorList layers, GemmPrecision precision,
                           std::vector<at::Tensor>& saved) {
   const size_t depth = layers.size() / 2;
   LAGEA_CHECK(depth >= 1 && layers.size() == 2 * depth);
   LAGEA_CHECK(x_in.dim() == 2 && x_in.scalar_type() == at::kFloat);
-  saved = {x_in.contiguous()};
+  saved = {operand(x_in, precision)};
   std::vector<at::Tensor> weights;
   at::Tensor y;
   for (size_t k = 0; k < depth; ++k) {
     if (k > 0) {
       relu_in_place(y);
-      saved.push_back(y);  // the next layer's input
+      saved.push_back(operand(y, precision));  // the next layer's input
     }
-    at::Tensor weight = layers[2 * k].contiguous();
-    LAGEA_CHECK(weight.dim() == 2 && weight.scalar_type() == at::kFloat &&
-                saved.back().size(1) == weight.size(1));
+    LAGEA_CHECK(layers[2 * k].dim() == 2 && layers[2 * k].scalar_type() == at::kFloat &&
+                saved.back().size(1) == layers[2 * k].size(1));
+    at::Tensor weight = operand(layers[2 * k], precision);
     y = affine(saved.back(), weight, layers[2 * k + 1]);
     weights.push_back(weight);
   }
@@ -75,7 +90,8 @@ at::Tensor forward_layers(const at::Tensor& x_in, at::TensorList layers,
   return y;
 }
 
-// The backward pass of forward_layers from its `saved` tensors and the output's gradient dy.
+// The backward pass of forward_layers from its `saved` tensors and the output's gradient dy, its
+// GEMMs in the precision of `saved` (dy rounded to bfloat16 for them where that is bfloat16).
 // Returns the gradients of x, W1, b1, W2, ... where needs[i] asks for one (others undefined).
 torch::autograd::variable_list backward_layers(std::span<const at::Tensor> saved,
                                                const std::vector<bool>& needs, at::Tensor dy) {
@@ -92,19 +108,26 @@ torch::autograd::variable_list backward_layers(std::span<const at::Tensor> saved
     const at::Tensor& input = saved[k];
     const at::Tensor& weight = saved[depth + k];
     int64_t rows = input.size(0), in = input.size(1), units = weight.size(0);
+    const bool bf16 = input.scalar_type() == at::kBFloat16;
+    const at::Tensor dy_operand = bf16 ? dy.to(at::kBFloat16) : dy;
+    const auto options = dy.options();  // gradients are float
     if (needs[1 + 2 * k]) {
-      out[1 + 2 * k] = at::empty({units, in}, weight.options());  // dL/dW = dy^T input
-      gemm('T', 'N', units, in, rows, dy, input, 0.0f, out[1 + 2 * k]);
+      out[1 + 2 * k] = at::empty({units, in}, options);  // dL/dW = dy^T input
+      gemm('T', 'N', units, in, rows, dy_operand, input, 0.0f, out[1 + 2 * k]);
     }
     if (needs[2 + 2 * k]) out[2 + 2 * k] = dy.sum(0);
     if (!below[k]) break;
-    at::Tensor dx = at::empty({rows, in}, input.options());  // dL/dinput = dy W
-    gemm('N', 'N', rows, in, units, dy, weight, 0.0f, dx);
+    at::Tensor dx = at::empty({rows, in}, options);  // dL/dinput = dy W
+    gemm('N', 'N', rows, in, units, dy_operand, weight, 0.0f, dx);
     if (k == 0) {
       out[0] = dx;
       break;
     }
-    relu_grad_in_place(dx, input);
+    if (bf16) {
+      relu_grad_in_place<at::BFloat16>(dx, input);
+    } else {
+      relu_grad_in_place<float>(dx, input);
+    }
     dy = dx;
   }
   return out;
@@ -119,9 +142,9 @@ std::vector<bool> needs_of(torch::autograd::AutogradContext* ctx, size_t first, 
 
 struct Mlp : torch::autograd::Function<Mlp> {
   static at::Tensor forward(torch::autograd::AutogradContext* ctx, const at::Tensor& x,
-                            at::TensorList layers) {
+                            at::TensorList layers, GemmPrecision precision) {
     std::vector<at::Tensor> saved;
-    at::Tensor y = forward_layers(x, layers, saved);
+    at::Tensor y = forward_layers(x, layers, precision, saved);
     ctx->save_for_backward(saved);
     return y;
   }
@@ -130,7 +153,9 @@ struct Mlp : torch::autograd::Function<Mlp> {
   static torch::autograd::variable_list backward(torch::autograd::AutogradContext* ctx,
                                                  torch::autograd::variable_list grads) {
     auto saved = ctx->get_saved_variables();  // depth inputs + depth weights = 2 depth
-    return backward_layers(saved, needs_of(ctx, 1, saved.size()), grads[0]);
+    auto out = backward_layers(saved, needs_of(ctx, 1, saved.size()), grads[0]);
+    out.emplace_back();  // the precision
+    return out;
   }
 };
 
@@ -162,13 +187,13 @@ void run_both(Here&& here, There&& there) {
 // second's. Saved: the first's forward_layers tensors, then the second's.
 struct TwinMlp : torch::autograd::Function<TwinMlp> {
   static at::Tensor forward(torch::autograd::AutogradContext* ctx, const at::Tensor& x,
-                            at::TensorList layers) {
+                            at::TensorList layers, GemmPrecision precision) {
     const size_t half = layers.size() / 2;
     LAGEA_CHECK(layers.size() == 2 * half);
     std::vector<at::Tensor> saved_a, saved_b;
     at::Tensor y_a, y_b;
-    run_both([&] { y_a = forward_layers(x, layers.slice(0, half), saved_a); },
-             [&] { y_b = forward_layers(x, layers.slice(half), saved_b); });
+    run_both([&] { y_a = forward_layers(x, layers.slice(0, half), precision, saved_a); },
+             [&] { y_b = forward_layers(x, layers.slice(half), precision, saved_b); });
     saved_a.insert(saved_a.end(), saved_b.begin(), saved_b.end());
     ctx->save_for_backward(saved_a);
     return at::stack({y_a, y_b});
@@ -189,21 +214,25 @@ struct TwinMlp : torch::autograd::Function<TwinMlp> {
     torch::autograd::variable_list out{a[0].defined() ? a[0] + b[0] : at::Tensor()};
     out.insert(out.end(), a.begin() + 1, a.end());
     out.insert(out.end(), b.begin() + 1, b.end());
+    out.emplace_back();  // the precision
     return out;
   }
 };
 
 }  // namespace
 
-at::Tensor mlp(const at::Tensor& x, at::TensorList layers) { return Mlp::apply(x, layers); }
+at::Tensor mlp(const at::Tensor& x, at::TensorList layers, GemmPrecision precision) {
+  return Mlp::apply(x, layers, precision);
+}
 
-at::Tensor twin_mlp(const at::Tensor& x, at::TensorList first, at::TensorList second,
-                    bool parallel) {
+at::Tensor twin_mlp(const at::Tensor& x, at::TensorList first, at::TensorList second, bool parallel,
+                    GemmPrecision precision) {
   LAGEA_CHECK(first.size() == second.size());
-  if (!parallel) return at::stack({mlp(x, first), mlp(x, second)});
+  if (!parallel) return at::stack({mlp(x, first, precision), mlp(x, second, precision)});
   std::vector<at::Tensor> layers(first.begin(), first.end());
   layers.insert(layers.end(), second.begin(), second.end());
-  return TwinMlp::apply(x, at::TensorList(layers));  // a vector would not count as inputs
+  // a vector would not count as inputs
+  return TwinMlp::apply(x, at::TensorList(layers), precision);
 }
 
 int64_t gemm_multiply_adds() { return multiply_adds.load(std::memory_order_relaxed); }

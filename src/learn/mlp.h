@@ -13,6 +13,11 @@
 
 namespace lagea::learn {
 
+// The GEMMs' operands: float32, or rounded to bfloat16 (inputs, weights and output gradients;
+// sums, outputs and gradients stay float32). bf16 is an opt-in: about twice the GEMM rate on this
+// AVX-512 BF16 CPU for 8 bits of mantissa instead of 24.
+enum class GemmPrecision { fp32, bf16 };
+
 // A multilayer perceptron: x (B x in) through layers = {W1, b1, W2, b2, ...}, Wk (out x in) and
 // bk (out), y = x Wk^T + bk with a ReLU between layers and none after the last; float32,
 // differentiable in x and every layer. It is one autograd node, not one per layer and per ReLU:
@@ -20,14 +25,16 @@ namespace lagea::learn {
 // sums, in the same order, as one-layer calls with torch::relu between them, so the numbers are
 // too (tests/learn/mlp_test.cc checks it bit for bit). Each backward computes only the gradients
 // the graph task needs (actor updates skip the critics' weight gradients).
-at::Tensor mlp(const at::Tensor& x, at::TensorList layers);
+// With GemmPrecision::bf16 the same, its GEMMs on bfloat16 operands.
+at::Tensor mlp(const at::Tensor& x, at::TensorList layers,
+               GemmPrecision precision = GemmPrecision::fp32);
 
 // Two MLPs of the same depth on one input, (2 x B x out): stack({mlp(x, first), mlp(x, second)}),
 // bit for bit. With `parallel` the second runs on libtorch's inter-op thread while the caller runs
 // the first, forward and backward (one autograd node for both): SAC's twin critics are
 // independent, so the second core can take one of them.
-at::Tensor twin_mlp(const at::Tensor& x, at::TensorList first, at::TensorList second,
-                    bool parallel);
+at::Tensor twin_mlp(const at::Tensor& x, at::TensorList first, at::TensorList second, bool parallel,
+                    GemmPrecision precision = GemmPrecision::fp32);
 
 // Every torch::nn::Linear inside `module` gets PyTorch's default, U(-1/sqrt(fan_in),
 // 1/sqrt(fan_in)) for weights and biases, drawn from the caller's generator (runs are reproducible

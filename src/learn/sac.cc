@@ -23,22 +23,24 @@ namespace {
 // (Measured here: batched-matmul "ensemble" critics are ~2x slower than plain GEMM layers on
 // this CPU build, so each critic is its own MLP.)
 struct MlpImpl : torch::nn::Module {
-  MlpImpl(int in, int hidden, int out)
+  MlpImpl(int in, int hidden, int out, GemmPrecision precision)
       : l1(register_module("l1", torch::nn::Linear(in, hidden))),
         l2(register_module("l2", torch::nn::Linear(hidden, hidden))),
-        l3(register_module("l3", torch::nn::Linear(hidden, out))) {}
+        l3(register_module("l3", torch::nn::Linear(hidden, out))),
+        precision(precision) {}
   std::vector<torch::Tensor> layers() const {
     return {l1->weight, l1->bias, l2->weight, l2->bias, l3->weight, l3->bias};
   }
-  torch::Tensor forward(const torch::Tensor& x) { return mlp(x, layers()); }
+  torch::Tensor forward(const torch::Tensor& x) { return mlp(x, layers(), precision); }
   torch::nn::Linear l1, l2, l3;
+  GemmPrecision precision;
 };
 TORCH_MODULE(Mlp);
 
 // obs (B x obs_dim) -> per-dimension mean and pre-softplus std of the Gaussian, each (B x A).
 struct ActorImpl : torch::nn::Module {
-  ActorImpl(int obs_dim, int action_dim, int hidden)
-      : net(register_module("net", Mlp(obs_dim, hidden, 2 * action_dim))) {}
+  ActorImpl(int obs_dim, int action_dim, int hidden, GemmPrecision precision)
+      : net(register_module("net", Mlp(obs_dim, hidden, 2 * action_dim, precision))) {}
   std::vector<torch::Tensor> forward(const torch::Tensor& obs) {
     return net(obs).chunk(2, /*dim=*/1);
   }
@@ -48,11 +50,12 @@ TORCH_MODULE(Actor);
 
 // (obs, action) -> Q of both critics, (2 x B x 1); with `parallel` each on its own thread.
 struct TwinCriticImpl : torch::nn::Module {
-  TwinCriticImpl(int obs_dim, int action_dim, int hidden)
-      : q1(register_module("q1", Mlp(obs_dim + action_dim, hidden, 1))),
-        q2(register_module("q2", Mlp(obs_dim + action_dim, hidden, 1))) {}
+  TwinCriticImpl(int obs_dim, int action_dim, int hidden, GemmPrecision precision)
+      : q1(register_module("q1", Mlp(obs_dim + action_dim, hidden, 1, precision))),
+        q2(register_module("q2", Mlp(obs_dim + action_dim, hidden, 1, precision))) {}
   torch::Tensor forward(const torch::Tensor& obs, const torch::Tensor& action) {
-    return twin_mlp(torch::cat({obs, action}, 1), q1->layers(), q2->layers(), parallel);
+    return twin_mlp(torch::cat({obs, action}, 1), q1->layers(), q2->layers(), parallel,
+                    q1->precision);
   }
   Mlp q1, q2;
   bool parallel = false;
@@ -88,6 +91,10 @@ struct FlatParams {
 // Checkpoint record names of Impl::networks(), in its order.
 constexpr const char* kNetworks[] = {"actor", "critic", "target_critic"};
 
+GemmPrecision precision_of(const SacConfig& c) {
+  return c.bf16_gemm ? GemmPrecision::bf16 : GemmPrecision::fp32;
+}
+
 torch::Tensor view(const std::vector<float>& v, int64_t rows) {
   return torch::from_blob(const_cast<float*>(v.data()),
                           {rows, static_cast<int64_t>(v.size()) / rows});
@@ -106,9 +113,9 @@ struct Sac::Impl {
         action_dim(action_dim),
         target_entropy(-c.target_entropy_scale * action_dim),
         gen(at::make_generator<at::CPUGeneratorImpl>(seed)),
-        actor(obs_dim, action_dim, c.hidden),
-        critic(obs_dim, action_dim, c.hidden),
-        target_critic(obs_dim, action_dim, c.hidden),
+        actor(obs_dim, action_dim, c.hidden, precision_of(c)),
+        critic(obs_dim, action_dim, c.hidden, precision_of(c)),
+        target_critic(obs_dim, action_dim, c.hidden, precision_of(c)),
         actor_params((init_uniform(*actor, gen), *actor)),
         critic_params((init_uniform(*critic, gen), *critic)),
         target_params(*target_critic),

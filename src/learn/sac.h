@@ -31,6 +31,7 @@ struct SacConfig {
   double min_std = 1e-3;
   int batch_size = 256;
   bool parallel_critics = true;
+  bool bf16_gemm = false;
 
   template <class V>
   void visit(V& v) {
@@ -50,6 +51,9 @@ struct SacConfig {
     v("parallel_critics", parallel_critics,
       "the twin critics on two threads when the run leaves the second core free (plain SAC, "
       "LIV): the same numbers, ~15-20 % off an update here");
+    v("bf16_gemm", bf16_gemm,
+      "opt-in: the networks' GEMMs on bfloat16 operands, sums in float32 (~2x the GEMM rate on "
+      "AVX-512 BF16; other numbers: README, Training throughput, has its learning effect)");
   }
 };
 

@@ -43,6 +43,7 @@ struct HeadConfig {
   double lr = 1e-4;
   bool train = true;
   int every = 1;
+  bool bf16_gemm = false;
 
   template <class V>
   void visit(V& v) {
@@ -52,6 +53,8 @@ struct HeadConfig {
     v("train", train, "false = ablation 'no feedback alignment': frozen random heads");
     v("every", every, "train heads every k-th update: 1 = paper; more trades alignment for speed",
       at_least(1));
+    v("bf16_gemm", bf16_gemm,
+      "opt-in: the heads' GEMMs on bfloat16 operands, sums in float32 (as sac.bf16_gemm)");
   }
 };
 

@@ -20,17 +20,19 @@ torch::nn::Sequential make_mlp(int64_t in, const HeadConfig& c, at::Generator& g
 }
 
 // The Sequential holds the parameters (and names them in checkpoints); learn::mlp computes.
-at::Tensor forward(torch::nn::Sequential mlp, const at::Tensor& rows) {  // a shared handle
+at::Tensor forward(torch::nn::Sequential mlp, const at::Tensor& rows,  // a shared handle
+                   learn::GemmPrecision precision) {
   const auto& first = *mlp[0]->as<torch::nn::LinearImpl>();
   const auto& second = *mlp[2]->as<torch::nn::LinearImpl>();
-  return learn::mlp(rows, {first.weight, first.bias, second.weight, second.bias});
+  return learn::mlp(rows, {first.weight, first.bias, second.weight, second.bias}, precision);
 }
 
-at::Tensor project(torch::nn::Sequential mlp, const at::Tensor& x) {
+at::Tensor project(torch::nn::Sequential mlp, const at::Tensor& x, learn::GemmPrecision precision) {
   bool vector = x.dim() == 1;
   at::Tensor rows = vector ? x.unsqueeze(0) : x;
   at::Tensor z = torch::nn::functional::normalize(
-      forward(mlp, rows), torch::nn::functional::NormalizeFuncOptions().dim(1).eps(1e-8));
+      forward(mlp, rows, precision),
+      torch::nn::functional::NormalizeFuncOptions().dim(1).eps(1e-8));
   return vector ? z.squeeze(0) : z;
 }
 
@@ -39,11 +41,13 @@ at::Tensor project(torch::nn::Sequential mlp, const at::Tensor& x) {
 struct ProjectionHeads::Impl {
   torch::nn::Sequential image, text, feedback;
   std::unique_ptr<torch::optim::Adam> adam;
+  learn::GemmPrecision precision = learn::GemmPrecision::fp32;
 };
 
 ProjectionHeads::ProjectionHeads(const Dims& dims, const HeadConfig& config, uint64_t seed)
     : impl_(std::make_unique<Impl>()) {
   at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(Rng(seed).next_u64());
+  impl_->precision = config.bf16_gemm ? learn::GemmPrecision::bf16 : learn::GemmPrecision::fp32;
   impl_->image = make_mlp(dims.image, config, gen);
   impl_->text = make_mlp(dims.text, config, gen);
   impl_->feedback = make_mlp(dims.feedback, config, gen);
@@ -58,10 +62,14 @@ ProjectionHeads::~ProjectionHeads() = default;
 ProjectionHeads::ProjectionHeads(ProjectionHeads&&) noexcept = default;
 ProjectionHeads& ProjectionHeads::operator=(ProjectionHeads&&) noexcept = default;
 
-at::Tensor ProjectionHeads::image(const at::Tensor& x) const { return project(impl_->image, x); }
-at::Tensor ProjectionHeads::text(const at::Tensor& x) const { return project(impl_->text, x); }
+at::Tensor ProjectionHeads::image(const at::Tensor& x) const {
+  return project(impl_->image, x, impl_->precision);
+}
+at::Tensor ProjectionHeads::text(const at::Tensor& x) const {
+  return project(impl_->text, x, impl_->precision);
+}
 at::Tensor ProjectionHeads::feedback(const at::Tensor& x) const {
-  return project(impl_->feedback, x);
+  return project(impl_->feedback, x, impl_->precision);
 }
 
 void ProjectionHeads::step(const at::Tensor& loss) {

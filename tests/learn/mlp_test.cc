@@ -95,7 +95,7 @@ TEST(Mlp, DeepIsLayerByLayerBitForBit) {
 }
 
 // twin_mlp on two threads is stack({mlp, mlp}) bit for bit: output and gradients, for the
-// critic update (both MLPs' weights), the actor update (x only) and all at once.
+// critic update (both MLPs' weights), the actor update (x only) and all at once, and in bf16.
 TEST(Mlp, TwinIsTwoStackedBitForBit) {
   auto gen = at::make_generator<at::CPUGeneratorImpl>(6);
   auto draw = [&](at::IntArrayRef shape) { return at::empty(shape).normal_(0.0, 0.5, gen); };
@@ -105,7 +105,10 @@ TEST(Mlp, TwinIsTwoStackedBitForBit) {
     for (auto shape : {std::vector<int64_t>{32, 43}, {32}, {1, 32}, {1}})
       layers.push_back(draw(shape));
   }
-  for (auto [x_needs, layers_need] : {std::pair{false, true}, {true, false}, {true, true}}) {
+  for (auto [x_needs, layers_need, precision] : {std::tuple{false, true, GemmPrecision::fp32},
+                                                 {true, false, GemmPrecision::fp32},
+                                                 {true, true, GemmPrecision::fp32},
+                                                 {true, true, GemmPrecision::bf16}}) {
     auto leaves = [&] {
       std::vector<at::Tensor> v{x.clone().requires_grad_(x_needs)};
       for (const auto& l : layers) v.push_back(l.clone().requires_grad_(layers_need));
@@ -118,8 +121,9 @@ TEST(Mlp, TwinIsTwoStackedBitForBit) {
     auto second = [](const std::vector<at::Tensor>& v) {
       return std::vector<at::Tensor>(v.begin() + 5, v.end());
     };
-    at::Tensor parallel = twin_mlp(a[0], first(a), second(a), /*parallel=*/true);
-    at::Tensor stacked = torch::stack({mlp(b[0], first(b)), mlp(b[0], second(b))});
+    at::Tensor parallel = twin_mlp(a[0], first(a), second(a), /*parallel=*/true, precision);
+    at::Tensor stacked =
+        torch::stack({mlp(b[0], first(b), precision), mlp(b[0], second(b), precision)});
     EXPECT_TRUE(torch::equal(parallel, stacked));
     std::vector<at::Tensor> wanted_a, wanted_b;
     for (size_t i = 0; i < a.size(); ++i) {
@@ -132,6 +136,41 @@ TEST(Mlp, TwinIsTwoStackedBitForBit) {
       EXPECT_TRUE(torch::equal(grads_a[i], grads_b[i])) << "gradient " << i;
     }
   }
+}
+
+at::Tensor rounded(const at::Tensor& x) { return x.detach().to(at::kBFloat16).to(at::kFloat); }
+
+// With bf16 operands a layer is the float GEMM of the rounded input and weight; its backward
+// rounds the output gradient for the GEMMs (dW = dy^T x, dx = dy W) but sums the bias's unrounded.
+TEST(Mlp, Bf16IsTheFloatGemmOfRoundedOperands) {
+  for (auto [rows, in, out] : {std::tuple{256, 256, 256}, {1, 39, 8}, {7, 43, 1}}) {
+    auto c = random_case(rows, in, out, 3);
+    auto dy = torch::randn({rows, out});
+    auto y = mlp(c.x, {c.weight, c.bias}, GemmPrecision::bf16);
+    auto grads = torch::autograd::grad({(y * dy).sum()}, {c.x, c.weight, c.bias});
+    auto want_y = rounded(c.x).mm(rounded(c.weight).t()) + c.bias.detach();
+    EXPECT_TRUE(torch::allclose(y, want_y, 1e-5, 1e-5));
+    EXPECT_TRUE(torch::allclose(grads[0], rounded(dy).mm(rounded(c.weight)), 1e-5, 1e-5));
+    EXPECT_TRUE(torch::allclose(grads[1], rounded(dy).t().mm(rounded(c.x)), 1e-5, 1e-5));
+    EXPECT_TRUE(torch::equal(grads[2], dy.sum(0)));
+    // and it is not the float32 layer: bf16 keeps 8 bits of mantissa
+    EXPECT_FALSE(torch::allclose(y, mlp(c.x, {c.weight, c.bias}), 1e-5, 1e-5));
+  }
+}
+
+// Between layers the ReLU's output is rounded as the next layer's input, and the ReLU's gradient
+// mask is that of the (sign-keeping) rounded activation.
+TEST(Mlp, Bf16DeepRoundsEveryLayersInput) {
+  auto c = random_case(32, 20, 16, 8);
+  auto second = random_case(16, 16, 4, 9);  // its weight and bias: layer 2
+  auto y = mlp(c.x, {c.weight, c.bias, second.weight, second.bias}, GemmPrecision::bf16);
+  auto h = torch::relu(rounded(c.x).mm(rounded(c.weight).t()) + c.bias.detach());
+  auto want = rounded(h).mm(rounded(second.weight).t()) + second.bias.detach();
+  EXPECT_TRUE(torch::allclose(y, want, 1e-5, 1e-5));
+  auto dy = torch::randn({32, 4});
+  auto dx = torch::autograd::grad({(y * dy).sum()}, {c.x})[0];
+  auto dh = rounded(dy).mm(rounded(second.weight)) * (h > 0);
+  EXPECT_TRUE(torch::allclose(dx, rounded(dh).mm(rounded(c.weight)), 1e-5, 1e-5));
 }
 
 TEST(Linear, InitUniformDrawsFromTheCallersGenerator) {

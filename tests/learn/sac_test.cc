@@ -70,9 +70,13 @@ void train(Sac& sac, int steps, int warmup, uint64_t seed) {
   }
 }
 
-TEST(Sac, LearnsPointMassWellAboveRandom) {
+class SacLearns : public ::testing::TestWithParam<bool> {};  // bf16_gemm
+
+TEST_P(SacLearns, PointMassWellAboveRandom) {
   set_torch_threads(1);
-  Sac sac(small_config(), kLayout.obs_dim, kLayout.action_dim, /*seed=*/7);
+  SacConfig config = small_config();
+  config.bf16_gemm = GetParam();
+  Sac sac(config, kLayout.obs_dim, kLayout.action_dim, /*seed=*/7);
   Rng rng(99);
   double random = mean_return(
       [&rng](auto, std::span<float> a) {
@@ -81,11 +85,32 @@ TEST(Sac, LearnsPointMassWellAboveRandom) {
       20);
   train(sac, /*steps=*/3000, /*warmup=*/500, /*seed=*/7);
   double learned = mean_return([&sac](auto obs, auto a) { sac.act(obs, true, a); }, 20);
-  std::printf("point mass mean return over 20 episodes: random %.2f, SAC after 3000 steps %.2f\n",
-              random, learned);
+  std::printf(
+      "point mass mean return over 20 episodes: random %.2f, SAC (bf16 GEMMs: %d) after 3000 "
+      "steps %.2f\n",
+      random, int(config.bf16_gemm), learned);
   // random wanders at mean distance ~0.5 (return ~ -10); reaching in ~5 steps gives ~ -2
   EXPECT_LT(random, -6.0);
   EXPECT_GT(learned, -3.5) << "random policy return " << random;
+}
+
+INSTANTIATE_TEST_SUITE_P(Sac, SacLearns, ::testing::Bool(),
+                         [](const auto& info) { return info.param ? "Bf16Gemm" : "Float"; });
+
+// bf16 GEMMs are an opt-in that changes the numbers (the default path is the float one the other
+// tests pin), and they are deterministic for a seed too.
+TEST(Sac, Bf16GemmIsOffByDefaultAndChangesTheNumbers) {
+  set_torch_threads(1);
+  EXPECT_FALSE(SacConfig{}.bf16_gemm);
+  SacConfig bf16 = small_config();
+  bf16.bf16_gemm = true;
+  Sac a(small_config(), 4, 2, 1), b(bf16, 4, 2, 1), c(bf16, 4, 2, 1);
+  EXPECT_EQ(a.parameters(), b.parameters());  // the same initial weights
+  train(a, 300, 100, 5);
+  train(b, 300, 100, 5);
+  train(c, 300, 100, 5);
+  EXPECT_NE(a.parameters(), b.parameters());
+  EXPECT_EQ(b.parameters(), c.parameters());
 }
 
 TEST(Sac, SameSeedSameParametersOtherSeedOther) {
