@@ -1,6 +1,7 @@
 // Row-major C = op(A) op(B) (+ C) with bfloat16 A and B and float32 C, sums in float32: oneDNN's
 // matmul primitive (its BLAS-like C API has no bfloat16 GEMM). On this AVX-512 BF16 CPU it is
-// about twice sgemm's rate at 256 x 256 x 256 on one thread (bench/gemm_bench).
+// ~1.7x sgemm's rate at 256 x 256 x 256 on one thread, conversions included (bench/gemm_bench:
+// 94 against 161 GMAC/s).
 #pragma once
 
 #include <c10/util/BFloat16.h>

@@ -14,9 +14,14 @@
 namespace lagea::learn {
 
 // The GEMMs' operands: float32, or rounded to bfloat16 (inputs, weights and output gradients;
-// sums, outputs and gradients stay float32). bf16 is an opt-in: about twice the GEMM rate on this
+// sums, outputs and gradients stay float32). bf16 is an opt-in: ~1.7x the GEMM rate on this
 // AVX-512 BF16 CPU for 8 bits of mantissa instead of 24.
 enum class GemmPrecision { fp32, bf16 };
+
+// A config's bf16_gemm switch as a precision.
+inline GemmPrecision gemm_precision(bool bf16) {
+  return bf16 ? GemmPrecision::bf16 : GemmPrecision::fp32;
+}
 
 // A multilayer perceptron: x (B x in) through layers = {W1, b1, W2, b2, ...}, Wk (out x in) and
 // bk (out), y = x Wk^T + bk with a ReLU between layers and none after the last; float32,

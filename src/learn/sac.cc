@@ -91,10 +91,6 @@ struct FlatParams {
 // Checkpoint record names of Impl::networks(), in its order.
 constexpr const char* kNetworks[] = {"actor", "critic", "target_critic"};
 
-GemmPrecision precision_of(const SacConfig& c) {
-  return c.bf16_gemm ? GemmPrecision::bf16 : GemmPrecision::fp32;
-}
-
 torch::Tensor view(const std::vector<float>& v, int64_t rows) {
   return torch::from_blob(const_cast<float*>(v.data()),
                           {rows, static_cast<int64_t>(v.size()) / rows});
@@ -113,9 +109,9 @@ struct Sac::Impl {
         action_dim(action_dim),
         target_entropy(-c.target_entropy_scale * action_dim),
         gen(at::make_generator<at::CPUGeneratorImpl>(seed)),
-        actor(obs_dim, action_dim, c.hidden, precision_of(c)),
-        critic(obs_dim, action_dim, c.hidden, precision_of(c)),
-        target_critic(obs_dim, action_dim, c.hidden, precision_of(c)),
+        actor(obs_dim, action_dim, c.hidden, gemm_precision(c.bf16_gemm)),
+        critic(obs_dim, action_dim, c.hidden, gemm_precision(c.bf16_gemm)),
+        target_critic(obs_dim, action_dim, c.hidden, gemm_precision(c.bf16_gemm)),
         actor_params((init_uniform(*actor, gen), *actor)),
         critic_params((init_uniform(*critic, gen), *critic)),
         target_params(*target_critic),

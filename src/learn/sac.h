@@ -52,8 +52,9 @@ struct SacConfig {
       "the twin critics on two threads when the run leaves the second core free (plain SAC, "
       "LIV): the same numbers, ~15-20 % off an update here");
     v("bf16_gemm", bf16_gemm,
-      "opt-in: the networks' GEMMs on bfloat16 operands, sums in float32 (~2x the GEMM rate on "
-      "AVX-512 BF16; other numbers: README, Training throughput, has its learning effect)");
+      "opt-in: the networks' GEMMs on bfloat16 operands, sums in float32 (~1.7x the GEMM rate "
+      "on AVX-512 BF16; changes the numbers; speed and learning effect: "
+      "docs/results/bf16-gemm.md)");
   }
 };
 

@@ -47,7 +47,7 @@ struct ProjectionHeads::Impl {
 ProjectionHeads::ProjectionHeads(const Dims& dims, const HeadConfig& config, uint64_t seed)
     : impl_(std::make_unique<Impl>()) {
   at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(Rng(seed).next_u64());
-  impl_->precision = config.bf16_gemm ? learn::GemmPrecision::bf16 : learn::GemmPrecision::fp32;
+  impl_->precision = learn::gemm_precision(config.bf16_gemm);
   impl_->image = make_mlp(dims.image, config, gen);
   impl_->text = make_mlp(dims.text, config, gen);
   impl_->feedback = make_mlp(dims.feedback, config, gen);
