@@ -5,6 +5,7 @@
 #include "cli/command.h"
 #include "cli/env_options.h"
 #include "core/config.h"
+#include "core/files.h"
 #include "encoders/probe.h"
 #include "encoders/threads.h"
 #include "tasks/registry.h"
@@ -17,7 +18,28 @@ struct ProbeOptions {
   std::vector<std::string> specs = {"pixels", "randconv", "histogram"};
   std::vector<std::string> sets;  // image-encoder config overrides
   int threads = 2;                // the probe has both cores to itself
+  std::string curves;             // CSV of every frame's goal similarity; empty: none
 };
+
+constexpr const char* kCurvesHeader = "task,encoder,policy,episode,step,similarity,success\n";
+
+// One CSV row per frame: the similarity curves a score summarises, for plotting and diagnosis.
+std::string curve_rows(const std::string& task, const encoders::ProbeScore& s,
+                       const encoders::ProbeData& data) {
+  std::string rows;
+  auto append = [&](const char* policy, const std::vector<std::vector<double>>& sims,
+                    const std::vector<encoders::ProbeEpisode>& episodes) {
+    for (size_t e = 0; e < sims.size(); ++e) {
+      for (size_t t = 0; t < sims[e].size(); ++t) {
+        rows += fmt::format("{},{},{},{},{},{:.6f},{}\n", task, s.spec, policy, e, t, sims[e][t],
+                            episodes[e].success[t] ? 1 : 0);
+      }
+    }
+  };
+  append("expert", s.expert_similarity, data.expert);
+  append("random", s.random_similarity, data.random);
+  return rows;
+}
 
 nlohmann::json to_json(const encoders::ProbeScore& s) {
   return {{"spec", s.spec},
@@ -32,7 +54,8 @@ nlohmann::json to_json(const encoders::ProbeScore& s) {
 
 // Records one task's episodes and scores every encoder on them; prints a table.
 nlohmann::json probe_task(const ProbeOptions& o, const std::string& task,
-                          std::vector<std::unique_ptr<encoders::ImageEncoder>>& encoders) {
+                          std::vector<std::unique_ptr<encoders::ImageEncoder>>& encoders,
+                          std::string& curves) {
   encoders::ProbeConfig config = o.probe;
   config.env.task = task;
   const auto data = encoders::record_probe(config);
@@ -48,6 +71,7 @@ nlohmann::json probe_task(const ProbeOptions& o, const std::string& task,
                              s.spec, s.dim, s.spearman, s.spearman_min, s.auc, s.ms_per_frame,
                              s.cpu_ms_per_frame);
     scores.push_back(to_json(s));
+    if (!o.curves.empty()) curves += curve_rows(task, s, data);
   }
   return {{"task", task},
           {"variant", config.env.variant},
@@ -98,6 +122,9 @@ Command probe_encoder_command() {
                 ->capture_default_str();
             add_camera_option(sub, o->probe.camera, "camera name");
             sub.add_option("--threads", o->threads, "libtorch threads")->capture_default_str();
+            sub.add_option("--curves", o->curves,
+                           "write every frame's goal similarity to this CSV (task, encoder, "
+                           "policy, episode, step, similarity, success)");
             sub.add_option("--set", o->sets,
                            "image encoder config override key=value, e.g. "
                            "pixels.preprocess.size=32");
@@ -112,8 +139,17 @@ Command probe_encoder_command() {
                 encoders.push_back(encoders::make_image_encoder(config));
               }
               const auto tasks = lagea::tasks::tasks_named(o->probe.env.task);
+              std::string curves = kCurvesHeader;
+              // written now too, so that an unwritable path fails before the rendering
+              if (!o->curves.empty()) write_file_atomic(o->curves, curves);
               nlohmann::json results = nlohmann::json::array();
-              for (const auto& task : tasks) results.push_back(probe_task(*o, task, encoders));
+              for (const auto& task : tasks) {
+                results.push_back(probe_task(*o, task, encoders, curves));
+              }
+              if (!o->curves.empty()) {
+                write_file_atomic(o->curves, curves);
+                std::cout << fmt::format("wrote {}\n", o->curves);
+              }
               return {{"tasks", results}, {"mean", summarise(results)}};
             };
           }};

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -36,7 +37,27 @@ struct TaskEpisodes {
   std::string task;
   ProbeData data;
   std::vector<std::vector<const render::Image*>> success_frames;  // per expert episode
+  std::vector<double> frames_per_step;  // per seed: frames that count as one step of the value
 };
+
+// An episode whose first success is at step T > `time_scale` has its time scaled to
+// `time_scale` steps (0: no scaling).
+std::vector<double> frames_per_step(const ProbeData& data, double time_scale) {
+  std::vector<double> out;
+  for (const int last : data.goal_steps) {
+    out.push_back(time_scale > 0 ? std::max(1.0, last / time_scale) : 1.0);
+  }
+  return out;
+}
+
+// A transition from frame t toward frame `last`: k ~ U{1..max_gap} steps of f frames each, cut at
+// `last`; returns its frame offset and its length in steps (k when f is 1, as in VIP).
+std::pair<int64_t, float> draw_ahead(int64_t t, int64_t last, int max_gap, double f, Rng& rng) {
+  const int64_t room = std::max<int64_t>(1, static_cast<int64_t>((last - t) / f));
+  const int64_t k = rng.integer(1, std::min<int64_t>(max_gap, room));
+  const int64_t offset = std::clamp<int64_t>(std::llround(k * f), 1, last - t);
+  return {offset, static_cast<float>(offset / f)};
+}
 
 // The expert's frames where the task holds, from its first success on.
 std::vector<std::vector<const render::Image*>> success_frames(const ProbeData& data) {
@@ -69,7 +90,7 @@ UpdateBatch draw_batch(const std::vector<TaskEpisodes>& tasks, int batch, int ma
   UpdateBatch b;
   std::vector<const render::Image*> starts, current, next, goals;
   std::map<const render::Image*, int64_t> goal_rows;
-  auto add = [&](int k, int e, int64_t ahead) {
+  auto add = [&](int k, int e, float ahead) {
     const auto& success = tasks[k].success_frames[e];
     const auto* goal = success[rng.integer(0, static_cast<int64_t>(success.size()) - 1)];
     auto [it, added] = goal_rows.try_emplace(goal, static_cast<int64_t>(goals.size()));
@@ -79,7 +100,7 @@ UpdateBatch draw_batch(const std::vector<TaskEpisodes>& tasks, int batch, int ma
     }
     b.goal.push_back(it->second);
     b.task.push_back(k);
-    b.gap.push_back(static_cast<float>(ahead));
+    b.gap.push_back(ahead);
   };
   auto pick = [&](int& k, int& e) {
     k = static_cast<int>(rng.integer(0, static_cast<int64_t>(tasks.size()) - 1));
@@ -91,10 +112,10 @@ UpdateBatch draw_batch(const std::vector<TaskEpisodes>& tasks, int batch, int ma
     const ProbeEpisode& ep = tasks[k].data.expert[e];
     const int64_t last = tasks[k].data.goal_steps[e];
     const int64_t s = rng.integer(0, last - 1), t = rng.integer(s, last - 1);
-    const int64_t ahead = rng.integer(1, std::min<int64_t>(max_gap, last - t));
+    const auto [offset, ahead] = draw_ahead(t, last, max_gap, tasks[k].frames_per_step[e], rng);
     starts.push_back(&ep.frames[s]);
     current.push_back(&ep.frames[t]);
-    next.push_back(&ep.frames[t + ahead]);
+    next.push_back(&ep.frames[t + offset]);
     add(k, e, ahead);
   }
   std::vector<const render::Image*> random_current, random_next;
@@ -104,9 +125,10 @@ UpdateBatch draw_batch(const std::vector<TaskEpisodes>& tasks, int batch, int ma
     const ProbeEpisode& ep = tasks[k].data.random[e];
     const int64_t length = static_cast<int64_t>(ep.frames.size());
     const int64_t t = rng.integer(0, length - 2);
-    const int64_t ahead = rng.integer(1, std::min<int64_t>(max_gap, length - 1 - t));
+    const auto [offset, ahead] =
+        draw_ahead(t, length - 1, max_gap, tasks[k].frames_per_step[e], rng);
     random_current.push_back(&ep.frames[t]);
-    random_next.push_back(&ep.frames[t + ahead]);
+    random_next.push_back(&ep.frames[t + offset]);
     add(k, e, ahead);
   }
   for (auto* part : {&starts, &current, &next, &random_current, &random_next, &goals}) {
@@ -123,6 +145,29 @@ torch::Tensor preprocessed(const std::vector<const render::Image*>& frames, int 
     preprocess(std::span(frames[i], 1), config, x.data_ptr<float>() + i * stride);
   }
   return x;
+}
+
+// The mean preprocessed frame of every training episode, expert and random, of every task.
+torch::Tensor mean_frame(const std::vector<TaskEpisodes>& tasks, int size) {
+  const auto config = fitted_preprocess(size);
+  std::vector<double> sum(3 * size * size, 0.0);
+  std::vector<float> x(sum.size());
+  int64_t n = 0;
+  for (const auto& t : tasks) {
+    for (const auto* episodes : {&t.data.expert, &t.data.random}) {
+      for (const auto& ep : *episodes) {
+        for (const auto& frame : ep.frames) {
+          preprocess(std::span(&frame, 1), config, x.data());
+          for (size_t i = 0; i < sum.size(); ++i) sum[i] += x[i];
+          ++n;
+        }
+      }
+    }
+  }
+  auto mean = torch::empty({3, size, size});
+  float* m = mean.data_ptr<float>();
+  for (size_t i = 0; i < sum.size(); ++i) m[i] = static_cast<float>(sum[i] / n);
+  return mean;
 }
 
 torch::Tensor long_tensor(const std::vector<int64_t>& values) {
@@ -159,6 +204,7 @@ class Fitter {
         network_(make_fitted_network(config.network, config.data.size,
                                      static_cast<uint64_t>(config.seed))),
         rng_(Rng::derive(static_cast<uint64_t>(config.seed), kBatchStream)) {
+    if (config.subtract_mean_frame) set_mean_frame(network_, mean_frame(tasks, config.data.size));
     auto text = make_text_encoder(TextEncoderConfig{});
     std::vector<std::string> instructions;
     for (const auto& t : tasks) instructions.push_back(t.data.instruction);
@@ -249,15 +295,16 @@ void check_seeds(const FitConfig& c) {
 }
 
 std::vector<TaskEpisodes> record_tasks(const ProbeConfig& base, int64_t seed, int episodes,
-                                       const std::vector<std::string>& tasks) {
+                                       const std::vector<std::string>& tasks, double time_scale) {
   std::vector<TaskEpisodes> out;
   for (const auto& task : tasks) {
     ProbeConfig c = base;
     c.env.task = task;
     c.env.seed = seed;
     c.episodes = episodes;
-    out.push_back({task, record_probe(c), {}});
+    out.push_back({task, record_probe(c), {}, {}});
     out.back().success_frames = success_frames(out.back().data);
+    out.back().frames_per_step = frames_per_step(out.back().data, time_scale);
   }
   return out;
 }
@@ -362,7 +409,7 @@ std::vector<FitTaskScore> probe_fitted(const FitConfig& c, const std::vector<std
   auto encoder = make_image_encoder(fitted);
   auto pixels = make_image_encoder(ImageEncoderConfig{});
   std::vector<FitTaskScore> out;
-  for (auto& t : record_tasks(c.data, c.probe_seed, c.probe_episodes, tasks)) {
+  for (auto& t : record_tasks(c.data, c.probe_seed, c.probe_episodes, tasks, c.time_scale)) {
     FitTaskScore s{t.task, score_encoder(*encoder, t.data), score_encoder(*pixels, t.data)};
     fmt::print(log,
                "fit-encoder: {} on held-out seeds {}..{}: fitted spearman {:.3f} auc {:.3f}, "
@@ -384,7 +431,8 @@ FitReport fit_encoder(const FitConfig& config, const std::vector<std::string>& n
   for (const auto& name : names) tasks.push_back(tasks::resolve_task_name(name).task);
   FitReport report;
   auto start = Clock::now();
-  auto episodes = record_tasks(config.data, config.data.env.seed, config.data.episodes, tasks);
+  auto episodes = record_tasks(config.data, config.data.env.seed, config.data.episodes, tasks,
+                               config.time_scale);
   report.render_s = seconds_since(start);
   for (const auto& t : episodes) {
     fmt::print(log, "fit-encoder: {}: {} expert episodes with a goal frame ({} skipped)\n", t.task,

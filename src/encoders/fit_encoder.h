@@ -47,6 +47,13 @@ struct FitConfig {
   bool decay = true;            // step size falls linearly to 0: MT10 mean Spearman 0.835 -> 0.876
   double gamma = 0.98;          // LIV's/VIP's discount
   int max_gap = 1;              // transitions (o_t, o_t+k), k uniform in 1..max_gap (VIP: 1)
+  // An expert slower than this many steps to success has its time scaled to it, so that the
+  // discount (horizon 1 / (1 - gamma) = 50) does not flatten the middle of its episode: upstream
+  // door-open (~300 steps) and button-press-topdown (~270). 0: off.
+  double time_scale = 100;
+  // The network subtracts the training frames' mean frame first, so that what moves, not the
+  // static scene, makes frames differ from the first update on.
+  bool subtract_mean_frame = true;
   // V = value_scale * cosine spans 2 value_scale, and the value must span 1/(1 - gamma) = 50:
   // at 10 frames far from the goal saturate (drawer-close Spearman 0.33, door-open 0.53; at 60
   // 0.74 and 0.93)
@@ -69,6 +76,12 @@ struct FitConfig {
     v("gamma", gamma, "discount of the VIP value (LIV uses 0.98)", within(0, 1));
     v("max_gap", max_gap, "longest k of the k-step transitions (1: VIP's consecutive frames)",
       at_least(1));
+    v("time_scale", time_scale,
+      "an expert episode longer than this many steps to its first success counts its frames "
+      "as steps of T / time_scale frames (0: every frame a step)",
+      at_least(0));
+    v("subtract_mean_frame", subtract_mean_frame,
+      "the network subtracts the training frames' mean (saved in the module) from its input");
     v("value_scale", value_scale,
       "V(o; g) = value_scale x cos: its span, 2 x value_scale, must cover the value's 1/(1 - "
       "gamma) = 50 steps",

@@ -21,7 +21,7 @@ constexpr Conv kConvs[] = {{8, 4}, {4, 2}, {3, 1}};
 // The forward pass, compiled by TorchScript from this source when the module is made.
 constexpr const char* kForward = R"JIT(
 def forward(self, x):
-    x = torch.relu(torch.conv2d(x, self.conv0_w, self.conv0_b, [4, 4]))
+    x = torch.relu(torch.conv2d(x - self.mean_frame, self.conv0_w, self.conv0_b, [4, 4]))
     x = torch.relu(torch.conv2d(x, self.conv1_w, self.conv1_b, [2, 2]))
     x = torch.relu(torch.conv2d(x, self.conv2_w, self.conv2_b, [1, 1]))
     return torch.addmm(self.out_b, torch.flatten(x, 1), self.out_w)
@@ -63,6 +63,7 @@ torch::jit::Module make_fitted_network(const FittedNetworkConfig& config, int si
   // (flat x dim) so the forward pass is one addmm without a transpose
   add("out_w", he_normal({flat, config.dim}, flat, rng) / std::sqrt(2.0));
   add("out_b", torch::zeros({config.dim}));
+  module.register_buffer("mean_frame", torch::zeros({3, size, size}));
   module.define(kForward);
   return module;
 }
@@ -71,6 +72,10 @@ int fitted_feature_side(int size) {
   int side = size;
   for (const Conv& c : kConvs) side = side < c.kernel ? 0 : (side - c.kernel) / c.stride + 1;
   return side;
+}
+
+void set_mean_frame(torch::jit::Module& module, const torch::Tensor& mean) {
+  module.setattr("mean_frame", mean);
 }
 
 std::vector<torch::Tensor> network_parameters(const torch::jit::Module& module) {

@@ -12,9 +12,14 @@
 
 namespace lagea::encoders {
 
-// For size-px frames. Weights He-normal from lagea::Rng(seed), biases zero; throws lagea::Error for
-// a config whose frames are too small for the three convolutions.
+// For size-px frames. Weights He-normal from lagea::Rng(seed), biases zero, the mean frame
+// subtracted first zero; throws lagea::Error for a config whose frames are too small for the
+// three convolutions.
 torch::jit::Module make_fitted_network(const FittedNetworkConfig& config, int size, uint64_t seed);
+
+// The (3 x S x S) preprocessed frame the network subtracts from its input (a saved buffer, not
+// trained).
+void set_mean_frame(torch::jit::Module& module, const torch::Tensor& mean);
 
 // Side of the last convolution's map for S-px frames; 0 when the frames are too small.
 int fitted_feature_side(int size);

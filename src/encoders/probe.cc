@@ -113,8 +113,10 @@ ProbeScore score_encoder(ImageEncoder& encoder, const ProbeData& data) {
     }
     return out;
   };
-  const auto expert = similarities(data.expert);
-  const auto random = similarities(data.random);
+  score.expert_similarity = similarities(data.expert);
+  score.random_similarity = similarities(data.random);
+  const auto& expert = score.expert_similarity;
+  const auto& random = score.random_similarity;
   score.frames += goals.rows;
   score.ms_per_frame = ms_since(start) / score.frames;
   score.cpu_ms_per_frame = cpu_ms_since(cpu_start) / score.frames;

@@ -61,6 +61,8 @@ struct ProbeScore {
   double ms_per_frame = 0;      // encoding wall time, batched as the encoder's config says
   double cpu_ms_per_frame = 0;  // process CPU time (all threads): the cost on a busy machine
   int64_t frames = 0;           // frames encoded (goal images included)
+  // cos(frame, goal) per episode and frame, in ProbeData's order: what the scores summarise
+  std::vector<std::vector<double>> expert_similarity, random_similarity;
 };
 
 ProbeScore score_encoder(ImageEncoder& encoder, const ProbeData& data);

@@ -1,6 +1,7 @@
 #!/bin/sh
 # fit-encoder through the CLI: a tiny fit on reach writes the module and its metadata;
-# probe-encoder and a short training load it as fitted:FILE, each saying on stderr what it is;
+# probe-encoder (writing its similarity curves) and a short training load it as fitted:FILE,
+# each saying on stderr what it is;
 # training seeds that overlap the probe's are refused and nothing is written.
 set -eu
 lagea=$1
@@ -21,7 +22,20 @@ assert m["preprocess"] == {"crop": "none", "size": 48, "normalise": "clip"}, m["
 assert len(m["losses"]) == 5 and "steps = 5" in m["config"], m
 PY
 "$lagea" probe-encoder --task reach --episodes 1 --image-encoder "fitted:$dir/enc.pt" \
-  >"$dir/probe.log" 2>&1
+  --curves "$dir/curves.csv" >"$dir/probe.log" 2>&1
+python3 - "$dir/curves.csv" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert len(rows) == 2 * 501, len(rows)  # an expert and a random episode, reset + 500 steps each
+assert {r["policy"] for r in rows} == {"expert", "random"}, rows[0]
+assert any(r["success"] == "1" for r in rows if r["policy"] == "expert")
+PY
+if "$lagea" probe-encoder --task reach --episodes 1 --curves "$dir/no/such/dir/c.csv" \
+  >"$dir/bad.log" 2>&1; then
+  echo "an unwritable --curves path was accepted" >&2
+  exit 1
+fi
+grep -q "c.csv" "$dir/bad.log"
 grep -q "fitted:$dir/enc.pt: in-domain image encoder fitted on scripted-expert videos" "$dir/probe.log"
 grep -q "held-out seeds 0..0" "$dir/probe.log"
 "$lagea" train --task reach --method furl --steps 300 --set train.warmup=100 \

@@ -44,6 +44,7 @@ std::vector<render::Image> frames() {
 
 TEST(FittedNetwork, TheSavedModuleGivesTheTrainedNetworksEmbeddings) {
   auto network = make_fitted_network(FittedNetworkConfig{}, 48, 7);
+  set_mean_frame(network, torch::linspace(-1, 1, 3 * 48 * 48).reshape({3, 48, 48}));
   const fs::path path = temp_path("roundtrip.pt");
   network.save(path.string());
   ImageEncoderConfig config{.spec = "torchscript:" + path.string()};
@@ -83,6 +84,10 @@ TEST(FitEncoder, IsDeterministicForASeedAndWritesItsMetadata) {
   EXPECT_EQ(ra.losses.front().total, rd.losses.front().total);
   EXPECT_NE(ra.losses.back().total, rd.losses.back().total);
   config.decay = true;
+  config.subtract_mean_frame = false;  // the input as it is: another first update
+  const auto rm = fit_encoder(config, {"reach"}, c, log);
+  EXPECT_NE(ra.losses.front().total, rm.losses.front().total);
+  config.subtract_mean_frame = true;
   config.seed = 2;
   const auto rc = fit_encoder(config, {"reach"}, c, log);
   std::fclose(log);
@@ -110,6 +115,28 @@ TEST(FitEncoder, IsDeterministicForASeedAndWritesItsMetadata) {
     fs::remove(p);
     fs::remove(p.string() + ".json");
   }
+}
+
+// reach's expert succeeds after ~25-30 steps: a time scale above that changes nothing, one
+// below it draws other transitions.
+TEST(FitEncoder, ScalesTheTimeOnlyOfExpertsSlowerThanTheTimeScale) {
+  set_torch_threads(1);
+  const fs::path path = temp_path("scaled.pt");
+  FitConfig config = tiny_fit(6);
+  std::FILE* log = std::tmpfile();
+  config.time_scale = 0;
+  const auto unscaled = fit_encoder(config, {"reach"}, path, log);
+  config.time_scale = 1000;
+  const auto above = fit_encoder(config, {"reach"}, path, log);
+  config.time_scale = 8;
+  const auto below = fit_encoder(config, {"reach"}, path, log);
+  std::fclose(log);
+  for (size_t i = 0; i < unscaled.losses.size(); ++i) {
+    EXPECT_EQ(unscaled.losses[i].total, above.losses[i].total) << "point " << i;
+  }
+  EXPECT_NE(unscaled.losses.front().total, below.losses.front().total);
+  fs::remove(path);
+  fs::remove(path.string() + ".json");
 }
 
 TEST(FitEncoder, AShortFitTracksProgressBetterThanTheUntrainedNetwork) {

@@ -45,6 +45,13 @@ TEST(Probe, PixelsTrackTheSyntheticProgress) {
   EXPECT_GT(score.spearman, 0.8);  // far-off squares are all about equally unlike the goal
   EXPECT_GT(score.auc, 0.9);
   EXPECT_GE(score.ms_per_frame, 0.0);
+  // the curves it summarises: a similarity per frame, the goal frame's own being 1
+  ASSERT_EQ(score.expert_similarity.size(), 1u);
+  ASSERT_EQ(score.random_similarity.size(), 1u);
+  EXPECT_EQ(score.expert_similarity[0].size(), 10u);
+  EXPECT_EQ(score.random_similarity[0].size(), 10u);
+  EXPECT_NEAR(score.expert_similarity[0][6], 1.0, 1e-6);
+  EXPECT_LT(score.expert_similarity[0][0], score.expert_similarity[0][5]);
 }
 
 TEST(Probe, AnUninformativeEncoderScoresChance) {
