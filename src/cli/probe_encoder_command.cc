@@ -1,10 +1,12 @@
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <iostream>
 
 #include "cli/command.h"
 #include "cli/env_options.h"
 #include "core/config.h"
+#include "core/error.h"
 #include "core/files.h"
 #include "encoders/probe.h"
 #include "encoders/threads.h"
@@ -22,6 +24,14 @@ struct ProbeOptions {
 };
 
 constexpr const char* kCurvesHeader = "task,encoder,policy,episode,step,similarity,success\n";
+
+// A missing directory fails before the rendering, and leaves any existing file as it was.
+void check_curves_directory(const std::filesystem::path& curves) {
+  const auto dir = std::filesystem::absolute(curves).parent_path();
+  if (!std::filesystem::is_directory(dir)) {
+    fail("--curves '{}': directory '{}' does not exist", curves.string(), dir.string());
+  }
+}
 
 // One CSV row per frame: the similarity curves a score summarises, for plotting and diagnosis.
 std::string curve_rows(const std::string& task, const encoders::ProbeScore& s,
@@ -140,8 +150,7 @@ Command probe_encoder_command() {
               }
               const auto tasks = lagea::tasks::tasks_named(o->probe.env.task);
               std::string curves = kCurvesHeader;
-              // written now too, so that an unwritable path fails before the rendering
-              if (!o->curves.empty()) write_file_atomic(o->curves, curves);
+              if (!o->curves.empty()) check_curves_directory(o->curves);
               nlohmann::json results = nlohmann::json::array();
               for (const auto& task : tasks) {
                 results.push_back(probe_task(*o, task, encoders, curves));

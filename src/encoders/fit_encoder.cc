@@ -37,17 +37,12 @@ struct TaskEpisodes {
   std::string task;
   ProbeData data;
   std::vector<std::vector<const render::Image*>> success_frames;  // per expert episode
-  std::vector<double> frames_per_step;  // per seed: frames that count as one step of the value
 };
 
-// An episode whose first success is at step T > `time_scale` has its time scaled to
-// `time_scale` steps (0: no scaling).
-std::vector<double> frames_per_step(const ProbeData& data, double time_scale) {
-  std::vector<double> out;
-  for (const int last : data.goal_steps) {
-    out.push_back(time_scale > 0 ? std::max(1.0, last / time_scale) : 1.0);
-  }
-  return out;
+// Frames that count as one step of the value on a seed whose expert first succeeds at step T:
+// T > `time_scale` scales the episode's time to `time_scale` steps (0: no scaling).
+double frames_per_step(int64_t first_success, double time_scale) {
+  return time_scale > 0 ? std::max(1.0, first_success / time_scale) : 1.0;
 }
 
 // A transition from frame t toward frame `last`: k ~ U{1..max_gap} steps of f frames each, cut at
@@ -86,7 +81,8 @@ struct UpdateBatch {
 // (so every success frame plays the goal, as the goal images of other seeds and runs will). VIP's
 // own goals, a random sub-trajectory's last frame, tracked button-press-topdown worse (Spearman
 // 0.48 against 0.73).
-UpdateBatch draw_batch(const std::vector<TaskEpisodes>& tasks, int batch, int max_gap, Rng& rng) {
+UpdateBatch draw_batch(const std::vector<TaskEpisodes>& tasks, const FitConfig& config, Rng& rng) {
+  const int batch = config.batch, max_gap = config.max_gap;
   UpdateBatch b;
   std::vector<const render::Image*> starts, current, next, goals;
   std::map<const render::Image*, int64_t> goal_rows;
@@ -112,7 +108,8 @@ UpdateBatch draw_batch(const std::vector<TaskEpisodes>& tasks, int batch, int ma
     const ProbeEpisode& ep = tasks[k].data.expert[e];
     const int64_t last = tasks[k].data.goal_steps[e];
     const int64_t s = rng.integer(0, last - 1), t = rng.integer(s, last - 1);
-    const auto [offset, ahead] = draw_ahead(t, last, max_gap, tasks[k].frames_per_step[e], rng);
+    const double f = frames_per_step(last, config.time_scale);
+    const auto [offset, ahead] = draw_ahead(t, last, max_gap, f, rng);
     starts.push_back(&ep.frames[s]);
     current.push_back(&ep.frames[t]);
     next.push_back(&ep.frames[t + offset]);
@@ -125,8 +122,8 @@ UpdateBatch draw_batch(const std::vector<TaskEpisodes>& tasks, int batch, int ma
     const ProbeEpisode& ep = tasks[k].data.random[e];
     const int64_t length = static_cast<int64_t>(ep.frames.size());
     const int64_t t = rng.integer(0, length - 2);
-    const auto [offset, ahead] =
-        draw_ahead(t, length - 1, max_gap, tasks[k].frames_per_step[e], rng);
+    const double f = frames_per_step(tasks[k].data.goal_steps[e], config.time_scale);
+    const auto [offset, ahead] = draw_ahead(t, length - 1, max_gap, f, rng);
     random_current.push_back(&ep.frames[t]);
     random_next.push_back(&ep.frames[t + offset]);
     add(k, e, ahead);
@@ -232,7 +229,7 @@ class Fitter {
             .lr(config_.learning_rate * fraction);
       }
     }
-    const UpdateBatch b = draw_batch(tasks_, config_.batch, config_.max_gap, rng_);
+    const UpdateBatch b = draw_batch(tasks_, config_, rng_);
     const Losses l = losses(b);
     optimizer_->zero_grad();
     l.total.backward();
@@ -295,16 +292,15 @@ void check_seeds(const FitConfig& c) {
 }
 
 std::vector<TaskEpisodes> record_tasks(const ProbeConfig& base, int64_t seed, int episodes,
-                                       const std::vector<std::string>& tasks, double time_scale) {
+                                       const std::vector<std::string>& tasks) {
   std::vector<TaskEpisodes> out;
   for (const auto& task : tasks) {
     ProbeConfig c = base;
     c.env.task = task;
     c.env.seed = seed;
     c.episodes = episodes;
-    out.push_back({task, record_probe(c), {}, {}});
+    out.push_back({task, record_probe(c), {}});
     out.back().success_frames = success_frames(out.back().data);
-    out.back().frames_per_step = frames_per_step(out.back().data, time_scale);
   }
   return out;
 }
@@ -409,7 +405,7 @@ std::vector<FitTaskScore> probe_fitted(const FitConfig& c, const std::vector<std
   auto encoder = make_image_encoder(fitted);
   auto pixels = make_image_encoder(ImageEncoderConfig{});
   std::vector<FitTaskScore> out;
-  for (auto& t : record_tasks(c.data, c.probe_seed, c.probe_episodes, tasks, c.time_scale)) {
+  for (auto& t : record_tasks(c.data, c.probe_seed, c.probe_episodes, tasks)) {
     FitTaskScore s{t.task, score_encoder(*encoder, t.data), score_encoder(*pixels, t.data)};
     fmt::print(log,
                "fit-encoder: {} on held-out seeds {}..{}: fitted spearman {:.3f} auc {:.3f}, "
@@ -431,8 +427,7 @@ FitReport fit_encoder(const FitConfig& config, const std::vector<std::string>& n
   for (const auto& name : names) tasks.push_back(tasks::resolve_task_name(name).task);
   FitReport report;
   auto start = Clock::now();
-  auto episodes = record_tasks(config.data, config.data.env.seed, config.data.episodes, tasks,
-                               config.time_scale);
+  auto episodes = record_tasks(config.data, config.data.env.seed, config.data.episodes, tasks);
   report.render_s = seconds_since(start);
   for (const auto& t : episodes) {
     fmt::print(log, "fit-encoder: {}: {} expert episodes with a goal frame ({} skipped)\n", t.task,
