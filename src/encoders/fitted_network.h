@@ -12,8 +12,8 @@
 
 namespace lagea::encoders {
 
-// For size-px frames. Weights He-normal from lagea::Rng(seed), biases zero, the mean frame
-// subtracted first zero; throws lagea::Error for a config whose frames are too small for the
+// For size-px frames. Weights He-normal from lagea::Rng(seed), biases zero, and a zero mean frame
+// (set_mean_frame sets it); throws lagea::Error for a config whose frames are too small for the
 // three convolutions.
 torch::jit::Module make_fitted_network(const FittedNetworkConfig& config, int size, uint64_t seed);
 
