@@ -1,6 +1,7 @@
 // How the reward probe scores a per-step signal on held-out episodes of graded quality: does the
 // episode's return under it rank episodes by quality and by task progress (Spearman), do its
 // per-step values separate the steps of successful episodes from those of failed ones (ROC-AUC),
+// does its discounted return (what SAC maximises) rank episodes by quality,
 // and how much higher is it on success steps than on failure steps (the paper's discrimination
 // gap, there for psi)? Per step, does it follow the task progress (what a potential should do)
 // and the step's change of progress (what a delta reward should do)?
@@ -27,13 +28,18 @@ struct SignalScore {
   int episodes = 0;
   double spearman_quality = 0;   // episode return vs quality level
   double spearman_progress = 0;  // episode return vs mean task progress
-  double auc = 0;                // per-step value: steps of episodes with a success vs without
-  double gap = 0;                // mean on success steps minus mean on failure steps
-  double step_progress = 0;      // Spearman over steps: value vs task progress after the action
-  double step_delta = 0;         // Spearman over steps t >= 1: value vs progress(t) - progress(t-1)
+  // sum of discount^t x signal_t vs quality: a potential-based delta's plateau bias
+  // ((discount - 1) phi per step) cancels here, as it does in the critic's target
+  double spearman_quality_discounted = 0;
+  double auc = 0;            // per-step value: steps of episodes with a success vs without
+  double gap = 0;            // mean on success steps minus mean on failure steps
+  double step_progress = 0;  // Spearman over steps: value vs task progress after the action
+  double step_delta = 0;     // Spearman over steps t >= 1: value vs progress(t) - progress(t-1)
 };
 
-// Throws lagea::Error when an episode's signal, success and progress lengths differ.
-SignalScore score_signal(const std::string& signal, const std::vector<ScoredEpisode>& episodes);
+// `discount` is the learner's (sac.gamma). Throws lagea::Error when an episode's signal, success
+// and progress lengths differ, or when the discount is not in (0, 1].
+SignalScore score_signal(const std::string& signal, const std::vector<ScoredEpisode>& episodes,
+                         double discount);
 
 }  // namespace lagea::experiments

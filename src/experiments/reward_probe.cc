@@ -75,7 +75,8 @@ std::vector<ScoredEpisode> scored(const std::vector<const ProbeEpisode*>& episod
 
 // Task progress, its change per step and uniform noise: the probe's calibration (a potential
 // should score like the first, a delta reward like the second, nothing should score below noise).
-VariantScores reference_scores(const std::vector<const ProbeEpisode*>& heldout, Rng& rng) {
+VariantScores reference_scores(const std::vector<const ProbeEpisode*>& heldout, double discount,
+                               Rng& rng) {
   std::vector<ScoredEpisode> progress = scored(heldout), change = progress, noise = progress;
   for (size_t i = 0; i < heldout.size(); ++i) {
     const std::vector<double>& p = heldout[i]->progress;
@@ -87,8 +88,9 @@ VariantScores reference_scores(const std::vector<const ProbeEpisode*>& heldout, 
   }
   return {.variant = "reference",
           .what = "task progress (the dense reward), its change per step, uniform noise",
-          .signals = {score_signal("task_progress", progress),
-                      score_signal("task_progress_change", change), score_signal("random", noise)}};
+          .signals = {score_signal("task_progress", progress, discount),
+                      score_signal("task_progress_change", change, discount),
+                      score_signal("random", noise, discount)}};
 }
 
 RunConfig variant_config(const RunConfig& base, const ProbeVariant& v) {
@@ -132,7 +134,7 @@ VariantScores probe_variant(const RunConfig& base, const ProbeVariant& v, const 
       episodes[i].signal.assign(next, next + heldout[i]->steps());
       next += heldout[i]->steps();
     }
-    out.signals.push_back(score_signal(name, episodes));
+    out.signals.push_back(score_signal(name, episodes, c.sac.gamma));
   }
   return out;
 }
@@ -171,6 +173,10 @@ const std::vector<ProbeVariant>& probe_variants() {
        "lagea",
        {"shaping.reward.absolute=true"},
        "absolute similarities instead of temporal deltas"},
+      {"lagea/linear-delta",
+       "lagea",
+       {"shaping.reward.linear_delta=true"},
+       "deltas without their tanh: exactly potential-based (not a paper ablation)"},
   };
   return table;
 }
@@ -239,7 +245,7 @@ RewardProbeResult probe_rewards(const RunConfig& config, const RewardProbeConfig
     }
   }
   Rng noise = probe_rng(config.env.seed, ProbeDraws::kNoise);
-  result.rows.push_back(reference_scores(heldout, noise));
+  result.rows.push_back(reference_scores(heldout, config.sac.gamma, noise));
   fs::create_directories(feedback_dir);
   for (const auto& name : variants) {
     const ProbeVariant& v = find_probe_variant(name);

@@ -5,6 +5,8 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <string>
+#include <vector>
 
 namespace lagea::experiments {
 namespace {
@@ -12,19 +14,26 @@ namespace {
 std::string cell(double x) { return std::isnan(x) ? "–" : fmt::format("{:.2f}", x); }
 
 const char* kHeader =
-    "| variant | signal | return ~ quality | return ~ progress | AUC success | gap | step ~ "
-    "progress | step ~ Δprogress |\n"
-    "|---|---|---|---|---|---|---|---|\n";
+    "| variant | signal | return ~ quality | discounted return ~ quality | return ~ progress | "
+    "AUC success | gap | step ~ progress | step ~ Δprogress |\n"
+    "|---|---|---|---|---|---|---|---|---|\n";
 
-constexpr int kScores = 6;
+constexpr int kScores = 7;
 std::array<double, kScores> scores(const SignalScore& s) {
-  return {s.spearman_quality, s.spearman_progress, s.auc, s.gap, s.step_progress, s.step_delta};
+  return {s.spearman_quality,
+          s.spearman_quality_discounted,
+          s.spearman_progress,
+          s.auc,
+          s.gap,
+          s.step_progress,
+          s.step_delta};
 }
 
 std::string row(const std::string& variant, const std::string& signal,
                 const std::array<double, kScores>& v) {
-  return fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", variant, signal, cell(v[0]),
-                     cell(v[1]), cell(v[2]), cell(v[3]), cell(v[4]), cell(v[5]));
+  std::vector<std::string> cells;
+  for (double x : v) cells.push_back(cell(x));
+  return fmt::format("| {} | {} | {} |\n", variant, signal, fmt::join(cells, " | "));
 }
 
 // NaN-skipping running means of a SignalScore's scores.
@@ -100,6 +109,7 @@ nlohmann::json to_json(const RewardProbeResult& r) {
       signals.push_back({{"signal", s.signal},
                          {"episodes", s.episodes},
                          {"spearman_quality", number(s.spearman_quality)},
+                         {"spearman_quality_discounted", number(s.spearman_quality_discounted)},
                          {"spearman_progress", number(s.spearman_progress)},
                          {"auc", number(s.auc)},
                          {"gap", number(s.gap)},

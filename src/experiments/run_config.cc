@@ -58,6 +58,11 @@ void validate(const RunConfig& c) {
   ordered("shaping.reward.alpha_min", c.shaping.reward.alpha_min, "shaping.reward.alpha_max",
           c.shaping.reward.alpha_max);
   ordered("shaping.rho.min", c.shaping.rho.min, "shaping.rho.max", c.shaping.rho.max);
+  if (c.shaping.reward.absolute && c.shaping.reward.linear_delta) {
+    fail(
+        "config keys 'shaping.reward.absolute' and 'shaping.reward.linear_delta' are both true: "
+        "absolute potentials have no delta to make linear (choose one)");
+  }
   if (unsigned cores = std::thread::hardware_concurrency(); cores > 0 && c.train.threads > cores) {
     fail(
         "config key 'train.threads': {} exceeds this machine's {} cores (more threads than cores "

@@ -117,6 +117,7 @@ struct RewardConfig {
   double alpha_min = 0.2;
   double alpha_max = 0.95;
   bool absolute = false;
+  bool linear_delta = false;
   bool drop = false;
 
   template <class V>
@@ -129,6 +130,8 @@ struct RewardConfig {
     v("alpha_min", alpha_min, "lower clip of alpha (reference)", within(0, 1));
     v("alpha_max", alpha_max, "upper clip of alpha (reference)", within(0, 1));
     v("absolute", absolute, "ablation: absolute similarities instead of temporal deltas");
+    v("linear_delta", linear_delta,
+      "deltas (gamma after - before) / 2, no tanh: exactly potential-based (docs/probe.md)");
     v("drop", drop, "ablation: drop goal/feedback terms and gating, keep the rho schedule");
   }
 };

@@ -56,8 +56,12 @@ class Lagea : public MethodBase {
       ShapedReward r = shaped_reward(seen, success_ema_, config_.reward, config_.rho);
       add_reward_stats(r, seen, batch, has_fb, out.stats);
       out.reward = r.reward;
-      out.terms = {
-          {"r_goal", r.r_goal}, {"r_fb", r.r_fb}, {"phi", r.phi_after}, {"psi", r.psi_after}};
+      // phi_delta: r_goal's difference before its tanh (the probe's potential-based reference)
+      out.terms = {{"r_goal", r.r_goal},
+                   {"r_fb", r.r_fb},
+                   {"phi", r.phi_after},
+                   {"psi", r.psi_after},
+                   {"phi_delta", config_.reward.gamma * r.phi_after - r.phi_before}};
     }
     if (train) {
       out.train = [this, batch, in, step](Stats& stats) { train_heads(batch, in, step, stats); };

@@ -29,7 +29,8 @@ at::Tensor potential_delta_arg(const at::Tensor& before, const at::Tensor& after
 }
 
 at::Tensor potential_delta(const at::Tensor& before, const at::Tensor& after, double gamma,
-                           double tau) {
+                           double tau, bool linear) {
+  if (linear) return 0.5 * (gamma * after - before);
   return torch::tanh(potential_delta_arg(before, after, gamma, tau));
 }
 
@@ -72,9 +73,10 @@ ShapedReward shaped_reward(const ShapedInputs& in, double success_ema, const Rew
     out.r_goal = out.phi_after;
     out.r_fb = in.key_weight * out.psi_after;
   } else {
-    out.r_goal = potential_delta(out.phi_before, out.phi_after, reward.gamma, reward.tau_goal);
-    out.r_fb =
-        in.key_weight * potential_delta(out.psi_before, out.psi_after, reward.gamma, reward.tau_f);
+    out.r_goal = potential_delta(out.phi_before, out.phi_after, reward.gamma, reward.tau_goal,
+                                 reward.linear_delta);
+    out.r_fb = in.key_weight * potential_delta(out.psi_before, out.psi_after, reward.gamma,
+                                               reward.tau_f, reward.linear_delta);
   }
   out.alpha = fusion_alpha(in.z_y, in.z_f, reward) * in.has_feedback;
   out.r_tilde = reward.drop ? torch::zeros_like(out.r_goal) : fuse(out.r_goal, out.r_fb, out.alpha);
@@ -116,7 +118,7 @@ SignalStats signal_stats(const ShapedInputs& in, const ShapedReward& r,
   s.psi_std = std_of(r.psi_after.masked_select(fb));
   s.phi_saturated = saturated(phi_args);
   s.r_goal_saturated = s.r_fb_saturated = kNotReported;
-  if (!reward.absolute) {
+  if (!reward.absolute && !reward.linear_delta) {
     s.r_goal_saturated =
         saturated(potential_delta_arg(r.phi_before, r.phi_after, reward.gamma, reward.tau_goal));
     s.r_fb_saturated =

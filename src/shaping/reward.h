@@ -23,9 +23,11 @@ at::Tensor feedback_potential(const at::Tensor& z, const at::Tensor& z_f);
 // (gamma after - before) / tau, the argument of potential_delta's tanh
 at::Tensor potential_delta_arg(const at::Tensor& before, const at::Tensor& after, double gamma,
                                double tau);
-// tanh((gamma after - before) / tau)
+// tanh((gamma after - before) / tau); with `linear`, (gamma after - before) / 2: a potential in
+// [-1, 1] keeps it in [-1, 1], and its discounted sum telescopes, which a tanh of slope 1 / tau
+// breaks wherever one step moves the potential by more than ~tau
 at::Tensor potential_delta(const at::Tensor& before, const at::Tensor& after, double gamma,
-                           double tau);
+                           double tau, bool linear = false);
 // clip(alpha_base (1 + <z_y, z_f>) / 2, alpha_min, alpha_max)   (B)
 at::Tensor fusion_alpha(const at::Tensor& z_y, const at::Tensor& z_f, const RewardConfig& config);
 // clip((1 - alpha) r_goal + alpha r_fb, -1, 1)
@@ -71,7 +73,8 @@ constexpr double kSaturatedArg = 2.0;
 
 // Whether the shaping carries a signal, beyond batch means that potential-based deltas keep near
 // zero by construction. Means and population stds over the batch; "feedback" statistics over the
-// rows with feedback (NaN when none has); delta saturation NaN under reward.absolute.
+// rows with feedback (NaN when none has); delta saturation NaN under reward.absolute and
+// reward.linear_delta.
 struct SignalStats {
   double cos_goal_mean, cos_goal_std;    // <z_t, z_g>, frames after the action
   double cos_instr_mean, cos_instr_std;  // <z_t, z_y>

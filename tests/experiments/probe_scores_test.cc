@@ -21,7 +21,7 @@ std::vector<ScoredEpisode> graded() {
 }
 
 TEST(ProbeScores, HandComputedValues) {
-  SignalScore s = score_signal("x", graded());
+  SignalScore s = score_signal("x", graded(), 1.0);
   EXPECT_EQ(s.signal, "x");
   EXPECT_EQ(s.episodes, 3);
   EXPECT_DOUBLE_EQ(s.spearman_quality, 1.0);
@@ -35,6 +35,34 @@ TEST(ProbeScores, HandComputedValues) {
   // changes .5 .2 .4 .7 .1 -.2
   EXPECT_NEAR(s.step_progress, 0.835288, 1e-6);
   EXPECT_NEAR(s.step_delta, 0.500216, 1e-6);
+  // a discount of 1 is the plain return; at 0.5 the returns 2.75, 1, 0.25 keep their order
+  EXPECT_DOUBLE_EQ(s.spearman_quality_discounted, 1.0);
+  EXPECT_DOUBLE_EQ(score_signal("x", graded(), 0.5).spearman_quality_discounted, 1.0);
+}
+
+// A potential-based delta gamma phi(t+1) - phi(t) over 30 steps: the expert's potential jumps
+// from -1 to 1 at once and stays, the failure's stays at -1. Each plateau step pays
+// (gamma - 1) phi, so the plain sums rank the expert lower (1.9 - 29 x 0.1 = -1 against
+// 30 x 0.1 = 3), while the discounted sums telescope to gamma^30 phi(30) - phi(0):
+// 1 + 0.9^30 for the expert against 1 - 0.9^30.
+TEST(ProbeScores, TheDiscountedReturnCancelsAPotentialDeltasPlateauBias) {
+  const double gamma = 0.9;
+  auto episode = [&](double quality, double phi_after_first_step) {
+    ScoredEpisode e{quality, quality, std::vector<uint8_t>(30, 0), std::vector<double>(30, 0), {}};
+    double phi = -1;
+    for (int t = 0; t < 30; ++t) {
+      double next = t == 0 ? phi_after_first_step : phi;
+      e.signal.push_back(gamma * next - phi);
+      phi = next;
+    }
+    return e;
+  };
+  std::vector<ScoredEpisode> episodes = {episode(1.0, 1.0), episode(0.0, -1.0)};
+  SignalScore s = score_signal("r_goal", episodes, gamma);
+  EXPECT_DOUBLE_EQ(s.spearman_quality, -1.0);
+  EXPECT_DOUBLE_EQ(s.spearman_quality_discounted, 1.0);
+  EXPECT_THROW(score_signal("r_goal", episodes, 0.0), Error);
+  EXPECT_THROW(score_signal("r_goal", episodes, 1.5), Error);
 }
 
 TEST(ProbeScores, AReversedSignalRanksBackwards) {
@@ -42,7 +70,7 @@ TEST(ProbeScores, AReversedSignalRanksBackwards) {
   for (auto& e : episodes) {
     for (auto& x : e.signal) x = -x;
   }
-  SignalScore s = score_signal("minus", episodes);
+  SignalScore s = score_signal("minus", episodes, 1.0);
   EXPECT_DOUBLE_EQ(s.spearman_quality, -1.0);
   EXPECT_NEAR(s.auc, 3.0 / 18.0, 1e-12);
   EXPECT_NEAR(s.gap, -(7.0 / 3.0 - 0.5), 1e-12);
@@ -51,20 +79,20 @@ TEST(ProbeScores, AReversedSignalRanksBackwards) {
 TEST(ProbeScores, UndefinedScoresAreNaN) {
   auto episodes = graded();
   episodes.pop_back();  // every episode left succeeds: no failed episode to separate from
-  EXPECT_TRUE(std::isnan(score_signal("x", episodes).auc));
+  EXPECT_TRUE(std::isnan(score_signal("x", episodes, 1.0).auc));
   episodes.resize(1);
-  SignalScore one = score_signal("x", episodes);
+  SignalScore one = score_signal("x", episodes, 1.0);
   EXPECT_TRUE(std::isnan(one.spearman_quality));
   EXPECT_TRUE(std::isnan(one.spearman_progress));
   std::vector<ScoredEpisode> never = {{1.0, 0.2, {0, 0}, {0, 0}, {1, 2}},
                                       {0.0, 0.1, {0, 0}, {0, 0}, {0, 1}}};
-  EXPECT_TRUE(std::isnan(score_signal("x", never).gap));  // no success step
+  EXPECT_TRUE(std::isnan(score_signal("x", never, 1.0).gap));  // no success step
 }
 
 TEST(ProbeScores, ALengthMismatchIsAnError) {
   auto episodes = graded();
   episodes[1].signal.pop_back();
-  EXPECT_THROW(score_signal("x", episodes), Error);
+  EXPECT_THROW(score_signal("x", episodes, 1.0), Error);
 }
 
 TEST(ProbeVariants, EveryVariantsOverridesAreValidAndNamesAreUnique) {

@@ -87,9 +87,11 @@ TEST_F(RewardProbe, EveryProbedMethodReportsItsTerms) {
   EXPECT_EQ(result_->rows[1].variant, "liv");
   EXPECT_EQ(result_->rows[2].variant, "lagea");
   for (const char* name : {"shaping", "vlm_score"}) signal(result_->rows[1], name);
-  for (const char* name : {"shaping", "r_goal", "r_fb", "phi", "psi"}) {
+  for (const char* name : {"shaping", "r_goal", "r_fb", "phi", "psi", "phi_delta"}) {
     const SignalScore& s = signal(result_->rows[2], name);
-    EXPECT_TRUE(std::isfinite(s.auc) && std::isfinite(s.spearman_quality)) << name;
+    EXPECT_TRUE(std::isfinite(s.auc) && std::isfinite(s.spearman_quality) &&
+                std::isfinite(s.spearman_quality_discounted))
+        << name;
   }
   // lagea's reflections went through the feedback channel into its log
   EXPECT_TRUE(fs::exists(dir_ / "feedback" / "lagea.jsonl"));

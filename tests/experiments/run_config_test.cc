@@ -32,6 +32,13 @@ TEST(RunConfig, DenseRewardIsForSacOnly) {
       std::string::npos);
 }
 
+TEST(RunConfig, AbsolutePotentialsHaveNoLinearDelta) {
+  EXPECT_EQ(error_of({"train.method=lagea", "shaping.reward.linear_delta=true"}), "");
+  EXPECT_NE(error_of({"shaping.reward.absolute=true", "shaping.reward.linear_delta=true"})
+                .find("choose one"),
+            std::string::npos);
+}
+
 TEST(RunConfig, MethodsAreTheTablesAndOldKeysPointToTheirNewNames) {
   EXPECT_NE(error_of({"train.method=dreamer"}).find("not one of sac|liv|"), std::string::npos);
   EXPECT_NE(error_of({"hook.feedback_lag=2"}).find("now 'delivery.lag'"), std::string::npos);

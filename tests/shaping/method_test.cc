@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <numeric>
 
 #include "core/error.h"
@@ -164,6 +165,20 @@ TEST(Lagea, UpdateReportsFiniteRewardAndStatistics) {
   }
   EXPECT_FALSE(r.stats.reported("loss_sym"));            // before step 25,000
   EXPECT_THROW(r.stats.get("positives"), lagea::Error);  // furl's column, not lagea's
+}
+
+// The probe's terms: r_goal is the tanh of phi_delta / tau_goal, phi_delta the potential-based
+// difference gamma phi(after) - phi(before) of the term named phi (phi after the action).
+TEST(Lagea, TermsHoldGoalDeltaBeforeAndAfterItsTanh) {
+  World w;
+  ShapingConfig c;
+  auto m = make("lagea", w, c);
+  UpdateResult r = m->begin_update(w.batch(32, 0.3f, *m), 0);
+  std::map<std::string, at::Tensor> terms(r.terms.begin(), r.terms.end());
+  ASSERT_EQ(terms.count("phi_delta"), 1u);
+  EXPECT_TRUE(torch::allclose(terms["r_goal"], torch::tanh(terms["phi_delta"] / c.reward.tau_goal),
+                              1e-5, 1e-6));
+  EXPECT_GT(terms["phi_delta"].abs().max().item<float>(), 0);
 }
 
 TEST(Lagea, SymmetricLossFromItsStartStepOnceASuccessExists) {

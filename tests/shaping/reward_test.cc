@@ -136,6 +136,22 @@ TEST(ShapedReward, AbsoluteAblationUsesNextFramePotentials) {
   EXPECT_NEAR(r.r_fb[0].item<double>(), 2.0 * std::cos(1.4), 1e-5);
 }
 
+// linear_delta: the deltas without their tanh, (gamma after - before) / 2; a discounted sum of
+// them along a path telescopes to (gamma^T phi_T - phi_0) / 2, as a potential-based reward's does.
+TEST(ShapedReward, LinearDeltaIsTheHalvedPotentialDifference) {
+  RewardConfig rc;
+  rc.linear_delta = true;
+  ShapedReward r = shaped_reward(toward_goal(), 0.0, rc, RhoConfig{});
+  auto phi = [](double a) { return std::tanh((0.5 * (std::cos(a) + 1) - 0.5) / 0.05); };
+  EXPECT_NEAR(r.r_goal[0].item<double>(), 0.5 * (0.99 * phi(1.4) - phi(1.5)), 1e-5);
+  EXPECT_NEAR(r.r_fb[0].item<double>(), 2.0 * 0.5 * (0.99 * std::cos(1.4) - std::cos(1.5)), 1e-5);
+  at::Tensor path = vec({-1.0f, -0.9f, 0.6f, 1.0f, 1.0f});  // one step of 1.5: tanh would cap it
+  at::Tensor deltas = potential_delta(path.slice(0, 0, 4), path.slice(0, 1, 5), 0.9, 0.05, true);
+  double sum = 0, weight = 1;
+  for (int t = 0; t < 4; ++t, weight *= 0.9) sum += weight * deltas[t].item<double>();
+  EXPECT_NEAR(sum, 0.5 * (std::pow(0.9, 4) * 1.0 - (-1.0)), 1e-6);
+}
+
 TEST(ShapedReward, DropAblationKeepsRhoButAddsNothing) {
   RewardConfig rc;
   rc.drop = true;
@@ -192,6 +208,10 @@ TEST(SignalStats, SpreadsAndSaturationOfTheShapingTerms) {
   reward.absolute = true;
   EXPECT_TRUE(std::isnan(
       signal_stats(in, shaped_reward(in, 0.0, reward, RhoConfig{}), reward).r_goal_saturated));
+  reward.absolute = false;
+  reward.linear_delta = true;  // no tanh to saturate
+  EXPECT_TRUE(std::isnan(
+      signal_stats(in, shaped_reward(in, 0.0, reward, RhoConfig{}), reward).r_fb_saturated));
 }
 
 TEST(SignalStats, FeedbackStatisticsAreNotReportedWithoutFeedbackRows) {
