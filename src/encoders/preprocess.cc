@@ -51,6 +51,25 @@ void check_frame(const render::Image& frame, size_t index) {
   }
 }
 
+float normalised(float sum, int channel, bool clip) {
+  const float unit = sum / 255.0f;
+  return clip ? (unit - kClipMean[channel]) / kClipStd[channel] : unit;
+}
+
+// A crop of the output's size: the filter's taps are {0, 1, 0}, so the resampled value is the
+// pixel itself, exactly; copying it skips the two passes (a fifth of fit-encoder's time).
+void copy_one(const render::Image& frame, int x0, int y0, int s, bool clip, float* out) {
+  const size_t plane = static_cast<size_t>(s) * s;
+  for (int y = 0; y < s; ++y) {
+    for (int x = 0; x < s; ++x) {
+      const uint8_t* p = frame.pixel(x0 + x, y0 + y);
+      for (int c = 0; c < 3; ++c) {
+        out[c * plane + static_cast<size_t>(y) * s + x] = normalised(p[c], c, clip);
+      }
+    }
+  }
+}
+
 // Resizes one frame's crop into (3 x size x size) floats at `out`, normalised.
 void preprocess_one(const render::Image& frame, const PreprocessConfig& config, float* out) {
   int x0 = 0, y0 = 0, w = frame.width, h = frame.height;
@@ -61,6 +80,11 @@ void preprocess_one(const render::Image& frame, const PreprocessConfig& config, 
     w = h = side;
   }
   const int s = config.size;
+  const bool clip = config.normalise == "clip";
+  if (w == s && h == s) {
+    copy_one(frame, x0, y0, s, clip, out);
+    return;
+  }
   const auto cols = resample_taps(x0, w, s);
   const auto rows = resample_taps(y0, h, s);
   // horizontal pass over the crop's rows: (h x s x 3)
@@ -76,7 +100,6 @@ void preprocess_one(const render::Image& frame, const PreprocessConfig& config, 
     }
   }
   // vertical pass and normalisation into channel planes
-  const bool clip = config.normalise == "clip";
   const size_t plane = static_cast<size_t>(s) * s;
   for (int oy = 0; oy < s; ++oy) {
     const Taps& t = rows[oy];
@@ -87,9 +110,7 @@ void preprocess_one(const render::Image& frame, const PreprocessConfig& config, 
         for (int c = 0; c < 3; ++c) acc[c] += t.weights[k] * src[c];
       }
       for (int c = 0; c < 3; ++c) {
-        const float unit = acc[c] / 255.0f;
-        out[c * plane + static_cast<size_t>(oy) * s + ox] =
-            clip ? (unit - kClipMean[c]) / kClipStd[c] : unit;
+        out[c * plane + static_cast<size_t>(oy) * s + ox] = normalised(acc[c], c, clip);
       }
     }
   }

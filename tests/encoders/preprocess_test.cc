@@ -32,6 +32,24 @@ TEST(Preprocess, ClipNormalisationOfUniformGrey) {
   }
 }
 
+// A crop of the output's size is copied; the result is what the resampling filter gives there
+// (taps {0, 1, 0}): each pixel, normalised, to the last bit.
+TEST(Preprocess, ACropOfTheOutputSizeIsEachPixelNormalisedExactly) {
+  render::Image image{11, 9, {}};
+  for (int i = 0; i < 11 * 9 * 3; ++i) image.rgb.push_back(static_cast<uint8_t>((i * 37) % 256));
+  auto out = preprocess(std::span(&image, 1), {.crop = "centre", .size = 9, .normalise = "clip"});
+  const float mean[3] = {0.48145466f, 0.4578275f, 0.40821073f};
+  const float stddev[3] = {0.26862954f, 0.26130258f, 0.27577711f};
+  for (int c = 0; c < 3; ++c) {
+    for (int y = 0; y < 9; ++y) {
+      for (int x = 0; x < 9; ++x) {
+        const float unit = image.pixel(x + 1, y)[c] / 255.0f;  // the crop starts at column 1
+        EXPECT_EQ(out[(c * 9 + y) * 9 + x], (unit - mean[c]) / stddev[c]) << c << " " << x;
+      }
+    }
+  }
+}
+
 TEST(Preprocess, CentreCropDropsTheSides) {
   // 8x4 frame: blue centre 4x4, red 2-pixel bands left and right
   auto image = solid(8, 4, 0, 0, 255);
