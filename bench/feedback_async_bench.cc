@@ -12,6 +12,7 @@
 
 #include "feedback/async_feedback.h"
 #include "net/test_server.h"
+#include "render/gl_context.h"
 
 namespace {
 
@@ -86,6 +87,7 @@ double collect(const Args& a, feedback::AsyncFeedback* feedback) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  lagea::render::rasterize_on_calling_thread();  // as the lagea CLI renders
   Args a;
   if (argc > 1) a.episodes = std::atoi(argv[1]);
   if (argc > 2) a.step_ms = std::atof(argv[2]);

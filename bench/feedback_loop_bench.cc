@@ -17,6 +17,7 @@
 #include "experiments/run_dir.h"
 #include "experiments/trainer.h"
 #include "net/test_server.h"
+#include "render/gl_context.h"
 
 namespace {
 
@@ -90,6 +91,7 @@ Measured run(const Arm& arm, const std::string& task, int64_t steps, int64_t war
 }  // namespace
 
 int main(int argc, char** argv) {
+  lagea::render::rasterize_on_calling_thread();  // as the lagea CLI renders
   lagea::keep_freed_heap_memory();
   CLI::App app{"feedback_loop_bench: LaGEA loop throughput with three reflection sources"};
   std::string task = "reach";

@@ -9,6 +9,7 @@
 #include <map>
 #include <string>
 
+#include "render/gl_context.h"
 #include "render/renderer.h"
 #include "sim/physics.h"
 
@@ -73,6 +74,7 @@ std::string default_scene() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  lagea::render::rasterize_on_calling_thread();  // as the lagea CLI renders
   scene_path = default_scene();
   std::vector<char*> rest = {argv[0]};
   for (int i = 1; i < argc; ++i) {

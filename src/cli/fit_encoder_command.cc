@@ -47,7 +47,8 @@ Command fit_encoder_command() {
                        "held-out episodes per task probed afterwards (seeds 0 ...)")
             ->capture_default_str();
         sub.add_option("--out", o->out, "TorchScript file to write (and FILE.json)")->required();
-        sub.add_option("--threads", o->threads, "libtorch threads")->capture_default_str();
+        sub.add_option("--threads", o->threads, "libtorch threads, and threads rendering episodes")
+            ->capture_default_str();
         sub.add_option("--set", o->sets,
                        "fit config override key=value, e.g. language_weight=0 (see "
                        "docs/encoders.md)");
@@ -58,7 +59,7 @@ Command fit_encoder_command() {
           encoders::set_torch_threads(o->threads);
           apply_overrides(o->fit, o->sets);
           const auto tasks = tasks::tasks_named(o->fit.data.env.task);
-          const auto report = encoders::fit_encoder(o->fit, tasks, o->out, stdout);
+          const auto report = encoders::fit_encoder(o->fit, tasks, o->out, stdout, o->threads);
           print_summary(report, o->out);
           return {
               {"out", o->out},

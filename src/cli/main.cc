@@ -11,6 +11,7 @@
 #include "core/allocator.h"
 #include "core/error.h"
 #include "core/nearest.h"
+#include "render/gl_context.h"
 
 namespace {
 
@@ -33,6 +34,7 @@ int failed(const char* kind, const std::string& message, bool json) {
 int main(int argc, char** argv) {
   using namespace lagea::cli;
   lagea::keep_freed_heap_memory();
+  lagea::render::rasterize_on_calling_thread();
   CLI::App app{"lagea: language-guided reward shaping for robot manipulation RL (LaGEA)"};
   app.require_subcommand(1);
   bool json = false;

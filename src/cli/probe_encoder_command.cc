@@ -68,7 +68,7 @@ nlohmann::json probe_task(const ProbeOptions& o, const std::string& task,
                           std::string& curves) {
   encoders::ProbeConfig config = o.probe;
   config.env.task = task;
-  const auto data = encoders::record_probe(config);
+  const auto data = encoders::record_probe(config, o.threads);
   std::cout << fmt::format("{} ({}, {} usable episodes, {} skipped, render {:.2f} ms/frame)\n",
                            task, config.env.variant, data.goals.size(), data.skipped,
                            data.render_ms_per_frame);
@@ -131,7 +131,9 @@ Command probe_encoder_command() {
             sub.add_option("--size", o->probe.size, "rendered frame side in pixels")
                 ->capture_default_str();
             add_camera_option(sub, o->probe.camera, "camera name");
-            sub.add_option("--threads", o->threads, "libtorch threads")->capture_default_str();
+            sub.add_option("--threads", o->threads,
+                           "libtorch threads, and threads rendering episodes")
+                ->capture_default_str();
             sub.add_option("--curves", o->curves,
                            "write every frame's goal similarity to this CSV (task, encoder, "
                            "policy, episode, step, similarity, success)");

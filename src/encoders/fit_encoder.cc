@@ -292,14 +292,14 @@ void check_seeds(const FitConfig& c) {
 }
 
 std::vector<TaskEpisodes> record_tasks(const ProbeConfig& base, int64_t seed, int episodes,
-                                       const std::vector<std::string>& tasks) {
+                                       const std::vector<std::string>& tasks, int workers) {
   std::vector<TaskEpisodes> out;
   for (const auto& task : tasks) {
     ProbeConfig c = base;
     c.env.task = task;
     c.env.seed = seed;
     c.episodes = episodes;
-    out.push_back({task, record_probe(c), {}});
+    out.push_back({task, record_probe(c, workers), {}});
     out.back().success_frames = success_frames(out.back().data);
   }
   return out;
@@ -400,12 +400,12 @@ void save(torch::jit::Module& network, const nlohmann::json& meta, const fs::pat
 }
 
 std::vector<FitTaskScore> probe_fitted(const FitConfig& c, const std::vector<std::string>& tasks,
-                                       const fs::path& module_path, std::FILE* log) {
+                                       const fs::path& module_path, std::FILE* log, int workers) {
   ImageEncoderConfig fitted{.spec = "fitted:" + module_path.string()};
   auto encoder = make_image_encoder(fitted);
   auto pixels = make_image_encoder(ImageEncoderConfig{});
   std::vector<FitTaskScore> out;
-  for (auto& t : record_tasks(c.data, c.probe_seed, c.probe_episodes, tasks)) {
+  for (auto& t : record_tasks(c.data, c.probe_seed, c.probe_episodes, tasks, workers)) {
     FitTaskScore s{t.task, score_encoder(*encoder, t.data), score_encoder(*pixels, t.data)};
     fmt::print(log,
                "fit-encoder: {} on held-out seeds {}..{}: fitted spearman {:.3f} auc {:.3f}, "
@@ -420,14 +420,15 @@ std::vector<FitTaskScore> probe_fitted(const FitConfig& c, const std::vector<std
 }  // namespace
 
 FitReport fit_encoder(const FitConfig& config, const std::vector<std::string>& names,
-                      const fs::path& out, std::FILE* log) {
+                      const fs::path& out, std::FILE* log, int render_workers) {
   if (names.empty()) fail("fit-encoder: no tasks");
   check_seeds(config);
   std::vector<std::string> tasks;  // canonical names, as the metadata records them
   for (const auto& name : names) tasks.push_back(tasks::resolve_task_name(name).task);
   FitReport report;
   auto start = Clock::now();
-  auto episodes = record_tasks(config.data, config.data.env.seed, config.data.episodes, tasks);
+  auto episodes =
+      record_tasks(config.data, config.data.env.seed, config.data.episodes, tasks, render_workers);
   report.render_s = seconds_since(start);
   for (const auto& t : episodes) {
     fmt::print(log, "fit-encoder: {}: {} expert episodes with a goal frame ({} skipped)\n", t.task,
@@ -441,7 +442,7 @@ FitReport fit_encoder(const FitConfig& config, const std::vector<std::string>& n
   report.metadata = metadata(config, tasks, report);
   save(fitter.network(), report.metadata, out);
   start = Clock::now();
-  report.probe = probe_fitted(config, tasks, out, log);
+  report.probe = probe_fitted(config, tasks, out, log, render_workers);
   report.probe_s = seconds_since(start);
   report.metadata = metadata(config, tasks, report);
   save(fitter.network(), report.metadata, out);

@@ -111,10 +111,11 @@ struct FitReport {
 };
 
 // Fits on `tasks`, writes `out` (TorchScript) and `out`.json (the metadata, also inside the
-// module), with a progress line per tenth of the updates on `log`. Throws lagea::Error for a bad
-// config, overlapping training and probe seeds, or a task whose expert never succeeds.
+// module), with a progress line per tenth of the updates on `log`; `render_workers` threads
+// render the episodes (the result does not depend on it). Throws lagea::Error for a bad config,
+// overlapping training and probe seeds, or a task whose expert never succeeds.
 FitReport fit_encoder(const FitConfig& config, const std::vector<std::string>& tasks,
-                      const std::filesystem::path& out, std::FILE* log);
+                      const std::filesystem::path& out, std::FILE* log, int render_workers = 1);
 
 // Means over the tasks of a fit's held-out probe: its metadata's "probe" array.
 struct ProbeMeans {

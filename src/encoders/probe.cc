@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <exception>
+#include <future>
 
 #include "core/error.h"
 #include "core/rng.h"
@@ -58,23 +60,60 @@ std::pair<double, double> progress_correlation(const std::vector<std::vector<dou
   return {sum / sims.size(), worst};
 }
 
+struct SeedEpisodes {
+  ProbeEpisode expert, random;
+};
+
+// Episode i of the probe: the expert's, then a random policy's, on seed env.seed + i.
+SeedEpisodes run_seed(env::Environment& env, int i, const ProbeConfig& config) {
+  const uint64_t seed = static_cast<uint64_t>(config.env.seed) + i;
+  SeedEpisodes out;
+  out.expert = run_episode(env, seed, nullptr, config);
+  Rng rng = Rng::derive(seed, kRandomPolicyStream);
+  out.random = run_episode(env, seed, &rng, config);
+  return out;
+}
+
+// Worker w renders seeds w, w + workers, ... in its own environment (a renderer belongs to the
+// thread that made it); every seed's episodes depend on its seed only.
+std::vector<SeedEpisodes> run_seeds(const ProbeConfig& config, int workers) {
+  std::vector<SeedEpisodes> out(config.episodes);
+  auto work = [&](int w) {
+    env::Environment env(config.env);
+    for (int i = w; i < config.episodes; i += workers) out[i] = run_seed(env, i, config);
+  };
+  std::vector<std::future<void>> running;
+  for (int w = 1; w < workers; ++w) running.push_back(std::async(std::launch::async, work, w));
+  std::exception_ptr error;
+  try {
+    work(0);
+  } catch (...) {
+    error = std::current_exception();
+  }
+  for (auto& r : running) {
+    try {
+      r.get();
+    } catch (...) {
+      if (!error) error = std::current_exception();
+    }
+  }
+  if (error) std::rethrow_exception(error);
+  return out;
+}
+
 }  // namespace
 
-ProbeData record_probe(const ProbeConfig& config) {
+ProbeData record_probe(const ProbeConfig& config, int workers) {
   if (config.episodes < 1) fail("probe episodes {} is invalid (expected >= 1)", config.episodes);
   if (config.size < 8 || config.size > 1024) {
     fail("probe size {} is invalid (expected 8..1024 pixels)", config.size);
   }
-  env::Environment env(config.env);
+  if (workers < 1) fail("probe render workers {} is invalid (expected >= 1)", workers);
   ProbeData data;
-  data.instruction = env.task().instruction;
+  data.instruction = env::Environment(config.env).task().instruction;
   const auto start = Clock::now();
   int64_t frames = 0;
-  for (int i = 0; i < config.episodes; ++i) {
-    const uint64_t seed = static_cast<uint64_t>(config.env.seed) + i;
-    ProbeEpisode expert = run_episode(env, seed, nullptr, config);
-    Rng rng = Rng::derive(seed, kRandomPolicyStream);
-    ProbeEpisode random = run_episode(env, seed, &rng, config);
+  for (auto& [expert, random] : run_seeds(config, std::min(workers, config.episodes))) {
     frames += static_cast<int64_t>(expert.frames.size() + random.frames.size());
     const auto first = std::find(expert.success.begin(), expert.success.end(), true);
     if (first == expert.success.end() || first == expert.success.begin()) {

@@ -49,8 +49,10 @@ struct ProbeData {
   double render_ms_per_frame = 0;    // simulation + rendering wall time, for context
 };
 
-// Renders the episodes. Throws lagea::Error for bad config values or if no expert succeeds.
-ProbeData record_probe(const ProbeConfig& config);
+// Renders the episodes, `workers` seeds at a time (each worker its own environment and GL
+// context; the data do not depend on it). Throws lagea::Error for bad config values or worker
+// counts, or if no expert succeeds.
+ProbeData record_probe(const ProbeConfig& config, int workers = 1);
 
 struct ProbeScore {
   std::string spec;

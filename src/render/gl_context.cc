@@ -5,6 +5,7 @@
 #include <GL/osmesa.h>
 #include <dlfcn.h>
 
+#include <cstdlib>
 #include <mutex>
 #include <vector>
 
@@ -222,5 +223,7 @@ std::unique_ptr<GlContext> create_gl_context(const std::string& backend) {
   }
   fail("no headless OpenGL context could be created ({})", reasons);
 }
+
+void rasterize_on_calling_thread() { setenv("LP_NUM_THREADS", "0", /*overwrite=*/0); }
 
 }  // namespace lagea::render

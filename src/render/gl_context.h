@@ -15,6 +15,14 @@ class GlContext {
   virtual const char* backend() const = 0;
 };
 
+// Mesa's software rasterizer (llvmpipe) hands tiles to one thread per core by default; for
+// 84-px frames that costs more than it saves (fit-encoder's reach episodes: 28 s of rendering
+// with its threads, 16 s on the calling thread, the same pixels) and the threads compete with
+// the learner for the cores. Sets LP_NUM_THREADS=0 (rasterize on the calling thread) unless the
+// user set it. Mesa reads it when the first context is made: call it first thing in main(),
+// before any thread starts (setenv is not thread-safe).
+void rasterize_on_calling_thread();
+
 // backend: "auto" (EGL, then OSMesa), "egl" or "osmesa". Throws lagea::Error when none works,
 // with each backend's reason.
 std::unique_ptr<GlContext> create_gl_context(const std::string& backend = "auto");

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/error.h"
 #include "test_images.h"
 
 namespace lagea::encoders {
@@ -75,6 +76,28 @@ TEST(Probe, RecordsExpertAndRandomEpisodesOfATask) {
   EXPECT_FALSE(expert.success[g - 1]);
   EXPECT_EQ(data.goals[0].rgb, expert.frames[g].rgb);
   EXPECT_EQ(data.goals[0].width, 16);
+}
+
+// Each worker renders its seeds in its own environment: the same episodes, in seed order, as one.
+TEST(Probe, RenderWorkersRecordTheSameEpisodes) {
+  ProbeConfig config{.episodes = 3, .size = 16};
+  config.env.task = "reach";
+  const auto one = record_probe(config, 1);
+  const auto two = record_probe(config, 2);
+  ASSERT_EQ(one.goals.size(), two.goals.size());
+  EXPECT_EQ(one.goal_steps, two.goal_steps);
+  EXPECT_EQ(one.skipped, two.skipped);
+  auto same = [](const ProbeEpisode& a, const ProbeEpisode& b) {
+    ASSERT_EQ(a.frames.size(), b.frames.size());
+    EXPECT_EQ(a.success, b.success);
+    for (size_t t = 0; t < a.frames.size(); ++t) ASSERT_EQ(a.frames[t].rgb, b.frames[t].rgb);
+  };
+  for (size_t e = 0; e < one.expert.size(); ++e) {
+    same(one.expert[e], two.expert[e]);
+    same(one.random[e], two.random[e]);
+  }
+  EXPECT_EQ(record_probe(config, 8).goal_steps, one.goal_steps);  // more workers than seeds
+  EXPECT_THROW(record_probe(config, 0), Error);
 }
 
 }  // namespace
