@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "encoders/probe_stats.h"
+#include "tasks/registry.h"
 
 namespace lagea::encoders {
 namespace {
@@ -110,7 +111,8 @@ ProbeData record_probe(const ProbeConfig& config, int workers) {
   }
   if (workers < 1) fail("probe render workers {} is invalid (expected >= 1)", workers);
   ProbeData data;
-  data.instruction = env::Environment(config.env).task().instruction;
+  data.instruction =
+      tasks::make_task(tasks::resolve_task_name(config.env.task).task)->info().instruction;
   const auto start = Clock::now();
   int64_t frames = 0;
   for (auto& [expert, random] : run_seeds(config, std::min(workers, config.episodes))) {
