@@ -12,6 +12,7 @@
 #include <array>
 
 #include "env/environment.h"
+#include "render/gl_context.h"
 #include "tasks/fetch/common.h"
 #include "tasks/metaworld/common.h"
 #include "tasks/registry.h"
@@ -119,4 +120,11 @@ const bool registered = [] {
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  lagea::render::rasterize_on_calling_thread();  // as the lagea CLI renders
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

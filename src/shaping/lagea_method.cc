@@ -57,11 +57,12 @@ class Lagea : public MethodBase {
       add_reward_stats(r, seen, batch, has_fb, out.stats);
       out.reward = r.reward;
       // phi_delta: r_goal's difference before its tanh (the probe's potential-based reference)
-      out.terms = {{"r_goal", r.r_goal},
-                   {"r_fb", r.r_fb},
-                   {"phi", r.phi_after},
-                   {"psi", r.psi_after},
-                   {"phi_delta", config_.reward.gamma * r.phi_after - r.phi_before}};
+      out.terms = {
+          {"r_goal", r.r_goal},
+          {"r_fb", r.r_fb},
+          {"phi", r.phi_after},
+          {"psi", r.psi_after},
+          {"phi_delta", potential_delta_arg(r.phi_before, r.phi_after, config_.reward.gamma, 1.0)}};
     }
     if (train) {
       out.train = [this, batch, in, step](Stats& stats) { train_heads(batch, in, step, stats); };

@@ -30,7 +30,7 @@ at::Tensor potential_delta_arg(const at::Tensor& before, const at::Tensor& after
 
 at::Tensor potential_delta(const at::Tensor& before, const at::Tensor& after, double gamma,
                            double tau, bool linear) {
-  if (linear) return 0.5 * (gamma * after - before);
+  if (linear) return potential_delta_arg(before, after, gamma, 2.0);
   return torch::tanh(potential_delta_arg(before, after, gamma, tau));
 }
 
