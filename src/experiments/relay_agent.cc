@@ -25,14 +25,18 @@ void RelayAgent::act(std::span<const float> obs, Rng& rng, std::span<float> acti
   for (auto& a : action) a = std::clamp(a + float(rng.normal(0, noise)), -1.0f, 1.0f);
 }
 
+// Once relay has stopped for good the plain agent never acts again, and nothing else reads it
+// (evaluation and the logs are the main agent's), so it stops updating: the same run, without
+// a third of the CPU that FuRL and LaGEA spend per step.
 void RelayAgent::begin(const learn::Batch& batch) {
-  if (!side_) return;
+  if (!side_ || !schedule_.active()) return;
   side_->run([this, &batch] { plain_.update(batch, batch.reward, /*second_core_free=*/false); });
   begun_ = true;
 }
 
 learn::SacStats RelayAgent::update(learn::Sac& main, const learn::Batch& batch,
                                    std::span<const float> reward, bool second_core_free) {
+  if (!schedule_.active()) return main.update(batch, reward, second_core_free);
   if (!side_) {
     learn::SacStats s = main.update(batch, reward, second_core_free);
     plain_.update(batch, batch.reward, second_core_free);

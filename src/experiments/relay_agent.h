@@ -1,7 +1,8 @@
 // Relay RL's plain agent (relay, furl, furl-no-goal; method.md): a second SAC trained on the
 // sparse task reward that takes turns acting with the main agent as the method's schedule says,
 // with Gaussian action noise, and updates beside the main agent on a side thread
-// (train.overlap_plain) or after it: the same numbers either way.
+// (train.overlap_plain) or after it: the same numbers either way. It stops updating once relay
+// has stopped for good.
 #pragma once
 
 #include <cstdint>
@@ -32,7 +33,8 @@ class RelayAgent {
   // overlap): it needs no shaped reward, so it runs while the method computes one. `batch`
   // must stay unchanged until update() returns.
   void begin(const learn::Batch& batch);
-  // Updates `main` on (batch, reward), and the plain agent unless begin() started it; waits.
+  // Updates `main` on (batch, reward), and the plain agent unless begin() started it (or relay
+  // has stopped); waits.
   // The plain agent on the side thread holds the second core, whatever `second_core_free` says.
   learn::SacStats update(learn::Sac& main, const learn::Batch& batch, std::span<const float> reward,
                          bool second_core_free);

@@ -16,6 +16,7 @@
 
 #include "core/error.h"
 #include "core/files.h"
+#include "core/rng_streams.h"
 #include "encoders/image_encoder.h"
 #include "experiments/feedback_channel.h"
 #include "experiments/frame_encoder.h"
@@ -648,6 +649,26 @@ TEST_P(Overlapped, RunMatchesTheSequentialOne) {
   auto column = std::ranges::find(t.header, GetParam() == "furl" ? "loss_ranking" : "loss_bce");
   ASSERT_NE(column, t.header.end());
   EXPECT_TRUE(std::isfinite(t.rows.back()[column - t.header.begin()]));
+}
+
+// Once relay has stopped for good (here before the first update: no positive frame needed), its
+// plain agent never acts again and stops training: the checkpoint holds it as it was made, and
+// it took no time. With relay on, it trains.
+TEST(RelayStopped, ThePlainAgentNoLongerTrains) {
+  RunConfig c = tiny_config("relay");
+  const tasks::Family& mw = tasks::family("metaworld");
+  learn::Sac fresh(c.sac, mw.obs_dim, mw.action_dim,
+                   stream_seed(c.env.seed, RngStream::kPlainAgent));
+  for (int stop_after : {0, 2500}) {
+    SCOPED_TRACE(fmt::format("relay.stop_after_positive {}", stop_after));
+    LoopRun run = run_loop(
+        {"relay", "relay", {fmt::format("shaping.relay.stop_after_positive={}", stop_after)}},
+        2 * kHorizon);
+    bool stopped = stop_after == 0;
+    EXPECT_EQ(run.column("relay_active").back(), stopped ? 0.0 : 1.0);
+    EXPECT_EQ(agent_parameters(run.result.run_dir, "plain.") == fresh.parameters(), stopped);
+    EXPECT_EQ(run.column("time_plain_sac_ms").back() == 0.0, stopped);
+  }
 }
 
 // gtest names allow no '-': furl-no-goal -> furl_no_goal
