@@ -21,3 +21,6 @@ target_link_libraries(feedback_loop_bench PRIVATE lagea_experiments lagea_net_te
 
 add_executable(gemm_bench gemm_bench.cc)
 target_link_libraries(gemm_bench PRIVATE lagea_learn benchmark::benchmark ${TORCH_LIBRARIES})
+
+add_executable(replay_bench replay_bench.cc)
+target_link_libraries(replay_bench PRIVATE lagea_learn benchmark::benchmark)
