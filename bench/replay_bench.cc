@@ -1,7 +1,7 @@
 // Sampling a 256-row batch from a replay buffer of LaGEA's row layout (obs 39, action 4, two
 // 1024-float frame embeddings, a 768-float feedback embedding: ~11.5 KB a row), filled to
-// `rows`. A long run's buffer is gigabytes, so each sampled row is a cache and TLB miss; the
-// loop's `time_sample_ms` grows with it.
+// `rows`: whether a long run's gigabyte buffer makes the sample dearer (2026-12-22, quiet: 222 us
+// from 10k rows, 244 us from 500k, so barely).
 //   build/bench/replay_bench [--benchmark_filter=Sample/500000]
 #include <benchmark/benchmark.h>
 
@@ -35,7 +35,10 @@ void BM_Sample(benchmark::State& state) {
     buffer.sample(rng, batch);
     benchmark::DoNotOptimize(batch.frame_after.data());
   }
-  state.counters["MB/batch"] = 256.0 * (2 * 1024 + 768 + 2 * 39 + 4 + 6) * 4 / 1e6;
+  // obs and next_obs, action, both frames, feedback, and six scalars (reward ... step)
+  const int row_floats =
+      2 * layout.obs_dim + layout.action_dim + 2 * layout.frame_dim + layout.feedback_dim + 6;
+  state.counters["MB/batch"] = 256.0 * row_floats * sizeof(float) / 1e6;
 }
 BENCHMARK(BM_Sample)->Arg(10000)->Arg(500000)->Unit(benchmark::kMicrosecond);
 

@@ -27,7 +27,7 @@ void RelayAgent::act(std::span<const float> obs, Rng& rng, std::span<float> acti
 
 // Once relay has stopped for good the plain agent never acts again, and nothing else reads it
 // (evaluation and the logs are the main agent's), so it stops updating: the same run, without
-// a third of the CPU that FuRL and LaGEA spend per step.
+// its ~6 ms update per env step (throughput.sh's plain_sac).
 void RelayAgent::begin(const learn::Batch& batch) {
   if (!side_ || !schedule_.active()) return;
   side_->run([this, &batch] { plain_.update(batch, batch.reward, /*second_core_free=*/false); });
