@@ -49,7 +49,14 @@ MethodRunner::~MethodRunner() = default;
 void MethodRunner::begin(const learn::Batch& batch, int64_t step, std::span<float> reward,
                          std::span<double> stats) {
   wait();
-  // in line: the whole update; overlapped: the reward now, the head training on side_
+  // in line: the whole update; overlapped: the head training's batch-free part beside the
+  // reward's forward pass, then the rest of it on side_ while SAC updates
+  if (overlap_heads_) {
+    if (auto prepare = method_->prepare_update()) {
+      side().run(std::move(prepare));
+      side_running_ = true;
+    }
+  }
   shaping::Batch b = tensors(batch);
   shaping::UpdateResult r =
       overlap_heads_ ? method_->begin_update(b, step) : method_->update(b, step);
@@ -57,13 +64,17 @@ void MethodRunner::begin(const learn::Batch& batch, int64_t step, std::span<floa
   LAGEA_CHECK(out.numel() == static_cast<int64_t>(reward.size()));
   std::copy(out.data_ptr<float>(), out.data_ptr<float>() + out.numel(), reward.begin());
   carry(r.stats, stats);
-  if (!r.train) return;
+  if (!r.train) return wait();
+  side_stats_ = shaping::Stats(method_->columns());
+  side().run([this, train = std::move(r.train)] { train(side_stats_); });
+  side_running_ = true;
+}
+
+SideThread& MethodRunner::side() {
   if (!side_) {
     side_ = std::make_unique<SideThread>([n = torch_threads_] { learn::set_torch_threads(n); });
   }
-  side_stats_ = shaping::Stats(method_->columns());
-  side_->run([this, train = std::move(r.train)] { train(side_stats_); });
-  side_running_ = true;
+  return *side_;
 }
 
 void MethodRunner::finish(std::span<double> stats) {

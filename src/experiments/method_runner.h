@@ -65,6 +65,7 @@ class MethodRunner {
 
  private:
   shaping::Batch tensors(const learn::Batch& batch) const;
+  SideThread& side();  // started on first use
   void carry(const shaping::Stats& reported, std::span<double> stats);
 
   const shaping::MethodSpec& spec_;

@@ -230,22 +230,33 @@ class Trainer {
 
   void update() {
     for (int u = 0; u < config_.train.updates_per_step; ++u) {
+      settle();
       buffer_.sample(rng_, batch_);
       agents_.begin_update(batch_);  // relay's plain agent starts: it needs no shaped reward
       clock_.lap(Stage::kSample);
       method_.begin(batch_, state_.step, reward_, stats_);  // reward; heads start training
       clock_.lap(Stage::kReward);
       // SAC; waits for the plain agent. Its critics may share out while no heads train.
-      learn::SacStats s = agents_.update(batch_, reward_, spare_cpu_ && !method_.training_heads());
+      unsettled_ = agents_.update(batch_, reward_, spare_cpu_ && !method_.training_heads());
       clock_.lap(Stage::kSac);
-      method_.finish(stats_);  // heads done
-      clock_.lap(Stage::kWaitHeads);
-      state_.add_update(s, stats_);
     }
+  }
+
+  // Waits for the last update's head training and counts that update. The heads train on
+  // through the next step's act, physics, render and store, none of which reads them; the next
+  // update (whose batch_ and reward need them), an episode's end, an evaluation and a
+  // checkpoint settle first.
+  void settle() {
+    if (!unsettled_) return;
+    method_.finish(stats_);
+    clock_.lap(Stage::kWaitHeads);
+    state_.add_update(*unsettled_, stats_);
+    unsettled_.reset();
   }
 
   // ------------------------------------------------------------------ episodes
   void end_episode() {
+    settle();
     if (state_.diverged) warn_divergence(state_);
     EpisodeRows rows{state_.episode, state_.episode_first_row, state_.episode_step};
     shaping::KeyFrames keys;
@@ -300,6 +311,7 @@ class Trainer {
 
   // ------------------------------------------------------------------ evaluation
   void evaluate_now() {
+    settle();
     if (!eval_env_) eval_env_ = options_.make_env(config_.env);
     int episodes =
         eval_env_->fixed_goal() ? config_.eval.episodes_fixed : config_.eval.episodes_random;
@@ -316,6 +328,7 @@ class Trainer {
   // ------------------------------------------------------------------ checkpoints
   // `stopping`: a stop signal ends the run, so reflections in flight get delivery.stop_drain_s.
   void checkpoint(bool stopping = false) {
+    settle();
     const auto& d = config_.delivery;
     if (feedback_) feedback_->drain(stopping ? d.stop_drain_s : d.drain_timeout_s, stopping);
     logs_->sizes(state_);
@@ -366,10 +379,11 @@ class Trainer {
   std::optional<FrameEncoder> frames_;  // methods with frames
   MethodRunner method_;
   learn::ReplayBuffer buffer_;
-  learn::Batch batch_;                       // read by the head training until method_.finish()
-  std::vector<float> reward_;                // (batch) what SAC trains on
-  std::vector<double> stats_;                // (method columns) of the last update
-  std::optional<FeedbackChannel> feedback_;  // methods with feedback
+  learn::Batch batch_;                        // read by the head training until settle()
+  std::vector<float> reward_;                 // (batch) what SAC trains on
+  std::vector<double> stats_;                 // (method columns) of the last update
+  std::optional<learn::SacStats> unsettled_;  // the last update's SAC, its heads still training
+  std::optional<FeedbackChannel> feedback_;   // methods with feedback
   Agents agents_;
   std::vector<float> action_;           // (action_dim)
   std::vector<float> obs_;              // (obs_dim) current observation

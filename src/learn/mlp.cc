@@ -159,6 +159,19 @@ struct Mlp : torch::autograd::Function<Mlp> {
   }
 };
 
+// Mlp's node for a forward pass done ahead (mlp_ahead): the same saved tensors and backward.
+struct MlpAttached : torch::autograd::Function<MlpAttached> {
+  static at::Tensor forward(torch::autograd::AutogradContext* ctx, const at::Tensor& /*x*/,
+                            at::TensorList /*layers*/, const MlpPass* pass) {
+    ctx->save_for_backward(pass->saved);
+    return pass->y;
+  }
+  static torch::autograd::variable_list backward(torch::autograd::AutogradContext* ctx,
+                                                 torch::autograd::variable_list grads) {
+    return Mlp::backward(ctx, std::move(grads));  // its last output stands for `pass`
+  }
+};
+
 // Runs `here` on the calling thread and `there` on libtorch's inter-op pool at the same time
 // (at::launch carries grad mode and the other thread-local state over; the pool's threads take
 // the intra-op thread count set_torch_threads set); returns when both are done.
@@ -223,6 +236,17 @@ struct TwinMlp : torch::autograd::Function<TwinMlp> {
 
 at::Tensor mlp(const at::Tensor& x, at::TensorList layers, GemmPrecision precision) {
   return Mlp::apply(x, layers, precision);
+}
+
+MlpPass mlp_ahead(const at::Tensor& x, at::TensorList layers, GemmPrecision precision) {
+  torch::NoGradGuard no_grad;  // as in Mlp::forward
+  MlpPass pass;
+  pass.y = forward_layers(x, layers, precision, pass.saved);
+  return pass;
+}
+
+at::Tensor mlp(const MlpPass& pass, const at::Tensor& x, at::TensorList layers) {
+  return MlpAttached::apply(x, layers, &pass);
 }
 
 at::Tensor twin_mlp(const at::Tensor& x, at::TensorList first, at::TensorList second, bool parallel,

@@ -11,6 +11,8 @@
 #include <ATen/core/Tensor.h>
 #include <torch/nn/module.h>
 
+#include <vector>
+
 namespace lagea::learn {
 
 // The GEMMs' operands: float32, or rounded to bfloat16 (inputs, weights and output gradients;
@@ -33,6 +35,18 @@ inline GemmPrecision gemm_precision(bool bf16) {
 // With GemmPrecision::bf16 the same, its GEMMs on bfloat16 operands.
 at::Tensor mlp(const at::Tensor& x, at::TensorList layers,
                GemmPrecision precision = GemmPrecision::fp32);
+
+// mlp()'s forward pass done ahead, outside autograd: its output and what its backward needs.
+struct MlpPass {
+  at::Tensor y;
+  std::vector<at::Tensor> saved;
+};
+MlpPass mlp_ahead(const at::Tensor& x, at::TensorList layers,
+                  GemmPrecision precision = GemmPrecision::fp32);
+// mlp(x, layers, precision) from its pass done ahead (the layers unchanged since): the same
+// output and gradients, its autograd node made now, where mlp() would make it, so the graph and
+// the order in which the engine sums gradients are those of mlp() called here.
+at::Tensor mlp(const MlpPass& pass, const at::Tensor& x, at::TensorList layers);
 
 // Two MLPs of the same depth on one input, (2 x B x out): stack({mlp(x, first), mlp(x, second)}),
 // bit for bit. With `parallel` the second runs on libtorch's inter-op thread while the caller runs

@@ -29,6 +29,11 @@ class Furl : public MethodBase {
     return MethodBase::on_episode_end(episode);
   }
 
+  std::function<void()> prepare_update() override {
+    if (!ranker_.has_positives() || !heads_train_next()) return {};
+    return [this] { ranker_.prepare(heads_); };
+  }
+
   UpdateResult begin_update(const Batch& batch, int64_t) override {
     check_batch(batch, {.frames = true});
     const bool train = train_heads_now();

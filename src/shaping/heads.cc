@@ -20,19 +20,21 @@ torch::nn::Sequential make_mlp(int64_t in, const HeadConfig& c, at::Generator& g
 }
 
 // The Sequential holds the parameters (and names them in checkpoints); learn::mlp computes.
-at::Tensor forward(torch::nn::Sequential mlp, const at::Tensor& rows,  // a shared handle
-                   learn::GemmPrecision precision) {
+std::vector<at::Tensor> layers(torch::nn::Sequential mlp) {  // a shared handle
   const auto& first = *mlp[0]->as<torch::nn::LinearImpl>();
   const auto& second = *mlp[2]->as<torch::nn::LinearImpl>();
-  return learn::mlp(rows, {first.weight, first.bias, second.weight, second.bias}, precision);
+  return {first.weight, first.bias, second.weight, second.bias};
+}
+
+at::Tensor unit_rows(const at::Tensor& y) {
+  return torch::nn::functional::normalize(
+      y, torch::nn::functional::NormalizeFuncOptions().dim(1).eps(1e-8));
 }
 
 at::Tensor project(torch::nn::Sequential mlp, const at::Tensor& x, learn::GemmPrecision precision) {
   bool vector = x.dim() == 1;
   at::Tensor rows = vector ? x.unsqueeze(0) : x;
-  at::Tensor z = torch::nn::functional::normalize(
-      forward(mlp, rows, precision),
-      torch::nn::functional::NormalizeFuncOptions().dim(1).eps(1e-8));
+  at::Tensor z = unit_rows(learn::mlp(rows, layers(mlp), precision));
   return vector ? z.squeeze(0) : z;
 }
 
@@ -70,6 +72,14 @@ at::Tensor ProjectionHeads::text(const at::Tensor& x) const {
 }
 at::Tensor ProjectionHeads::feedback(const at::Tensor& x) const {
   return project(impl_->feedback, x, impl_->precision);
+}
+
+ProjectionHeads::ImagePass ProjectionHeads::image_ahead(const at::Tensor& x) const {
+  LAGEA_CHECK(x.dim() == 2);
+  return {x, learn::mlp_ahead(x, layers(impl_->image), impl_->precision)};
+}
+at::Tensor ProjectionHeads::image(const ImagePass& pass) const {
+  return unit_rows(learn::mlp(pass.mlp, pass.x, layers(impl_->image)));
 }
 
 void ProjectionHeads::step(const at::Tensor& loss) {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 
+#include "learn/mlp.h"
 #include "shaping/config.h"
 
 namespace torch::serialize {
@@ -35,6 +36,16 @@ class ProjectionHeads {
   at::Tensor image(const at::Tensor& x) const;
   at::Tensor text(const at::Tensor& x) const;
   at::Tensor feedback(const at::Tensor& x) const;
+
+  // E_i's forward pass over x (B x in) done now, outside autograd, for image(pass) later.
+  struct ImagePass {
+    at::Tensor x;
+    learn::MlpPass mlp;
+  };
+  ImagePass image_ahead(const at::Tensor& x) const;
+  // image(x) from its pass done ahead, the heads not stepped since: the same values and
+  // gradients, its graph built now, as image(x) here would build it.
+  at::Tensor image(const ImagePass& pass) const;
 
   // One Adam step on `loss` (zeroes gradients first).
   void step(const at::Tensor& loss);

@@ -40,6 +40,11 @@ class Lagea : public MethodBase {
     return episode_key_frames(s, config_.key_frames, key_rng_, episode.vlm_key_frames);
   }
 
+  std::function<void()> prepare_update() override {
+    if (!ranker_ || !ranker_->has_positives() || !heads_train_next()) return {};
+    return [this] { ranker_->prepare(heads_); };
+  }
+
   UpdateResult begin_update(const Batch& batch, int64_t step) override {
     check_batch(batch, {.frames = true, .feedback = true});
     at::Tensor has_fb = batch.has_feedback.defined() ? batch.has_feedback.to(torch::kFloat)

@@ -68,6 +68,11 @@ class Method {
   virtual UpdateResult begin_update(const Batch& batch, int64_t step) = 0;
   // begin_update, then its training: the whole update, in order.
   UpdateResult update(const Batch& batch, int64_t step);
+  // The part of the next update's head training that reads no batch (the ranking stores' rows
+  // through E_i), empty when there is none. A caller may run it before begin_update, beside the
+  // reward's forward pass, and let it finish before that update's train job runs; uncalled, the
+  // train job does its work. The numbers are the same either way.
+  virtual std::function<void()> prepare_update() { return {}; }
 
   // Sparse reward of one step: +1/-1 for lagea (paper), success - 1 for the others (FuRL).
   virtual float task_reward(bool success) const { return success ? 0.0f : -1.0f; }

@@ -38,7 +38,9 @@ MethodBase::MethodBase(const MethodArgs& args, bool relay)
 }
 
 bool MethodBase::train_heads_now() {
-  return config_.heads.train && updates_++ % config_.heads.every == 0;
+  bool train = heads_train_next();
+  ++updates_;
+  return train;
 }
 
 void MethodBase::set_goal(const at::Tensor& goal_image, const at::Tensor& instruction) {

@@ -40,6 +40,10 @@ class MethodBase : public Method {
   void check_episode(const Episode& episode) const;
   // Whether this update trains the heads (heads.train, every heads.every-th call); counts calls.
   bool train_heads_now();
+  // What the next train_heads_now() will say.
+  bool heads_train_next() const {
+    return config_.heads.train && updates_ % config_.heads.every == 0;
+  }
   // Declares the columns fuzzy_reward() reports; call once from the constructor.
   void declare_fuzzy_columns();
   // r = r_task + vlm_scale * score, with its statistics.

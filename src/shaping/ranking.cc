@@ -85,22 +85,39 @@ void Ranker::add_episode(const at::Tensor& frames, const std::vector<uint8_t>& s
 at::Tensor Ranker::loss(const ProjectionHeads& heads, const at::Tensor& z_y,
                         const at::Tensor& z_after, const at::Tensor& frames_after,
                         const at::Tensor& goal) {
-  auto score = [&](const at::Tensor& x) { return heads.image(x).matmul(z_y); };
   if (!has_positives()) {
     if (!use_goal_) return z_y.sum() * 0.0;
     at::Tensor dist = (frames_after - goal).norm(2, 1);
     return goal_ranking_loss(z_after.matmul(z_y), dist, config_.margin, config_.goal_margin);
   }
-  at::Tensor rows = positives_.sample(config_.sample, rng_);
-  int64_t d = (rows.size(1) - 1) / 2;
-  at::Tensor s_pos = score(rows.slice(1, 0, d));
-  at::Tensor valid = rows.select(1, 2 * d);
-  at::Tensor loss = margin_loss(s_pos, score(rows.slice(1, d, 2 * d)), config_.margin, valid);
-  if (negatives_.size() > 0) {
-    loss =
-        loss + margin_loss(s_pos, score(negatives_.sample(config_.sample, rng_)), config_.margin);
+  StoreDraw rows = prepared_ ? *std::exchange(prepared_, std::nullopt) : draw();
+  auto score = [&](const at::Tensor& x, size_t i) {
+    return (rows.ahead.empty() ? heads.image(x) : heads.image(rows.ahead[i])).matmul(z_y);
+  };
+  at::Tensor s_pos = score(rows.path, 0);
+  at::Tensor loss = margin_loss(s_pos, score(rows.lagged, 1), config_.margin, rows.valid);
+  if (rows.failed.defined()) {
+    loss = loss + margin_loss(s_pos, score(rows.failed, 2), config_.margin);
   }
   return loss;
+}
+
+void Ranker::prepare(const ProjectionHeads& heads) {
+  if (!has_positives()) return;
+  prepared_ = draw();
+  for (const at::Tensor* x : {&prepared_->path, &prepared_->lagged, &prepared_->failed}) {
+    if (x->defined()) prepared_->ahead.push_back(heads.image_ahead(*x));
+  }
+}
+
+Ranker::StoreDraw Ranker::draw() {
+  at::Tensor rows = positives_.sample(config_.sample, rng_);
+  int64_t d = (rows.size(1) - 1) / 2;
+  StoreDraw out{.path = rows.slice(1, 0, d),
+                .lagged = rows.slice(1, d, 2 * d),
+                .valid = rows.select(1, 2 * d)};
+  if (negatives_.size() > 0) out.failed = negatives_.sample(config_.sample, rng_);
+  return out;
 }
 
 void Ranker::save(torch::serialize::OutputArchive& archive) const {

@@ -6,6 +6,7 @@
 
 #include <ATen/core/Tensor.h>
 
+#include <optional>
 #include <vector>
 
 #include "core/rng.h"
@@ -67,17 +68,31 @@ class Ranker {
   // raw, `z_y` (d).
   at::Tensor loss(const ProjectionHeads& heads, const at::Tensor& z_y, const at::Tensor& z_after,
                   const at::Tensor& frames_after, const at::Tensor& goal);
+  // Draws the next loss()'s store rows and passes them through E_i now (ProjectionHeads::
+  // image_ahead), the bulk of its work and no batch needed; loss() then builds the graph it would
+  // have built, so the numbers are the same. Nothing to do before the first success.
+  void prepare(const ProjectionHeads& heads);
 
   // Both stores and the sampling generator, for checkpoints.
   void save(torch::serialize::OutputArchive& archive) const;
   void load(torch::serialize::InputArchive& archive);
 
  private:
+  // Rows drawn for one loss: path frames, their lagged partners (valid: 1 = a real pair) and
+  // failed episodes' frames (undefined while that store is empty); with prepare(), their E_i
+  // passes (path, lagged, then failed).
+  struct StoreDraw {
+    at::Tensor path, lagged, valid, failed;
+    std::vector<ProjectionHeads::ImagePass> ahead;
+  };
+  StoreDraw draw();
+
   RankingConfig config_;
   bool use_goal_;
   Rng rng_;
-  EmbeddingStore positives_;  // positive_rows: width 2 Di + 1
-  EmbeddingStore negatives_;  // width Di
+  std::optional<StoreDraw> prepared_;  // by prepare(), for the next loss()
+  EmbeddingStore positives_;           // positive_rows: width 2 Di + 1
+  EmbeddingStore negatives_;           // width Di
 };
 
 }  // namespace lagea::shaping

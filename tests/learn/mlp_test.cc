@@ -138,6 +138,34 @@ TEST(Mlp, TwinIsTwoStackedBitForBit) {
   }
 }
 
+// A pass done ahead (mlp_ahead, outside autograd) and attached later gives mlp()'s output and
+// gradients bit for bit, in both precisions, the input's gradient included.
+TEST(Mlp, APassDoneAheadIsTheDirectOneBitForBit) {
+  auto gen = at::make_generator<at::CPUGeneratorImpl>(8);
+  auto draw = [&](at::IntArrayRef shape) { return at::empty(shape).normal_(0.0, 0.5, gen); };
+  const at::Tensor upstream = draw({16, 4});
+  std::vector<at::Tensor> init{draw({16, 24}), draw({32, 24}), draw({32}), draw({4, 32}),
+                               draw({4})};
+  for (auto precision : {GemmPrecision::fp32, GemmPrecision::bf16}) {
+    auto leaves = [&] {
+      std::vector<at::Tensor> v;
+      for (const auto& t : init) v.push_back(t.clone().requires_grad_(true));
+      return v;
+    };
+    auto a = leaves(), b = leaves();
+    std::vector<at::Tensor> layers_a(a.begin() + 1, a.end()), layers_b(b.begin() + 1, b.end());
+    MlpPass pass = mlp_ahead(a[0], layers_a, precision);
+    EXPECT_FALSE(pass.y.requires_grad());
+    at::Tensor attached = mlp(pass, a[0], layers_a), direct = mlp(b[0], layers_b, precision);
+    EXPECT_TRUE(torch::equal(attached, direct));
+    auto grads_a = torch::autograd::grad({(attached * upstream).sum()}, a);
+    auto grads_b = torch::autograd::grad({(direct * upstream).sum()}, b);
+    for (size_t i = 0; i < a.size(); ++i) {
+      EXPECT_TRUE(torch::equal(grads_a[i], grads_b[i])) << "gradient " << i;
+    }
+  }
+}
+
 at::Tensor rounded(const at::Tensor& x) { return x.detach().to(at::kBFloat16).to(at::kFloat); }
 
 // With bf16 operands a layer is the float GEMM of the rounded input and weight; its backward

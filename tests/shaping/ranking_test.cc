@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <utility>
 #include <vector>
 
 namespace lagea::shaping {
@@ -58,6 +59,40 @@ TEST(Ranker, StoresThePathOfASuccessAndEveryFrameOfAFailure) {
   EXPECT_EQ(ranker.positives(), 14);
   ranker.add_episode(numbered_frames(30), flags({29}, 30));
   EXPECT_EQ(ranker.positives(), 14 + 30);
+}
+
+// prepare() draws the next loss()'s store rows and passes them through E_i ahead of it (beside
+// the reward's forward pass): over updates that step the heads, the losses, the heads they train
+// and the draws are those of loss() alone. As in lagea, another use of E_i made after prepare()
+// joins the loss: had prepare() built its graph, the engine would sum E_i's gradients in
+// another order, and the heads would differ in their last bits.
+TEST(Ranker, APreparedLossIsTheUnpreparedOne) {
+  RankingConfig config;
+  config.sample = 8;
+  const Dims dims{.image = 2, .text = 3, .feedback = 3};
+  auto train = [&](bool prepared) {
+    ProjectionHeads heads(dims, HeadConfig{}, 5);
+    Ranker ranker(config, true, 3);
+    ranker.add_episode(numbered_frames(20), flags({}, 20));
+    ranker.add_episode(numbered_frames(20), flags({12, 13}, 20));
+    at::Tensor frames = numbered_frames(6), goal = torch::zeros({2});
+    std::vector<double> losses;
+    for (int update = 0; update < 3; ++update) {
+      if (prepared) ranker.prepare(heads);
+      at::Tensor z = heads.image(frames);
+      at::Tensor loss = ranker.loss(heads, heads.text(torch::ones({3})), z, frames, goal) +
+                        z.square().sum() * 1e-3;
+      losses.push_back(loss.item<double>());
+      heads.step(loss);
+    }
+    torch::NoGradGuard no_grad;
+    return std::pair{losses, heads.image(frames)};
+  };
+  auto [losses, image] = train(false);
+  auto [prepared_losses, prepared_image] = train(true);
+  EXPECT_EQ(prepared_losses, losses);
+  EXPECT_NE(losses[0], losses[2]);  // the heads did learn
+  EXPECT_TRUE(torch::equal(prepared_image, image));
 }
 
 }  // namespace
