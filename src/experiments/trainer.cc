@@ -4,6 +4,7 @@
 #include <sched.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -111,7 +112,8 @@ class Trainer {
         frames_(make_frames(config_, *env_)),
         method_(config_, *env_, frames()),
         buffer_(replay_layout(*env_, frames(), method_), config_.replay.capacity),
-        batch_(buffer_.layout(), config_.sac.batch_size),
+        batches_{learn::Batch(buffer_.layout(), config_.sac.batch_size),
+                 learn::Batch(buffer_.layout(), config_.sac.batch_size)},
         reward_(config_.sac.batch_size),
         stats_(method_.columns().size()),
         feedback_(make_feedback(config_, *env_, frames(), method_, dir_)),
@@ -122,7 +124,7 @@ class Trainer {
         spare_cpu_(config_.train.threads == 1 && usable_cpus() >= 2) {
     state_.episode_stats.assign(stats_.size(), 0.0);
   }
-  // An update that threw may leave the head training running on batch_, a later member.
+  // An update that threw may leave the head training running on batches_, a later member.
   ~Trainer() {
     try {
       method_.wait();
@@ -230,22 +232,26 @@ class Trainer {
 
   void update() {
     for (int u = 0; u < config_.train.updates_per_step; ++u) {
-      settle();
-      buffer_.sample(rng_, batch_);
-      agents_.begin_update(batch_);  // relay's plain agent starts: it needs no shaped reward
+      // into the batch the last update's head training does not read
+      learn::Batch& batch = batches_[next_batch_];
+      next_batch_ ^= 1;
+      buffer_.sample(rng_, batch);
       clock_.lap(Stage::kSample);
-      method_.begin(batch_, state_.step, reward_, stats_);  // reward; heads start training
+      settle();
+      agents_.begin_update(batch);  // relay's plain agent starts: it needs no shaped reward
+      clock_.lap(Stage::kSample);
+      method_.begin(batch, state_.step, reward_, stats_);  // reward; heads start training
       clock_.lap(Stage::kReward);
       // SAC; waits for the plain agent. Its critics may share out while no heads train.
-      unsettled_ = agents_.update(batch_, reward_, spare_cpu_ && !method_.training_heads());
+      unsettled_ = agents_.update(batch, reward_, spare_cpu_ && !method_.training_heads());
       clock_.lap(Stage::kSac);
     }
   }
 
   // Waits for the last update's head training and counts that update. The heads train on
-  // through the next step's act, physics, render and store, none of which reads them; the next
-  // update (whose batch_ and reward need them), an episode's end, an evaluation and a
-  // checkpoint settle first.
+  // through the next step's act, physics, render, store and replay sample, none of which reads
+  // them; the next update's reward, an episode's end, an evaluation and a checkpoint settle
+  // first.
   void settle() {
     if (!unsettled_) return;
     method_.finish(stats_);
@@ -379,7 +385,9 @@ class Trainer {
   std::optional<FrameEncoder> frames_;  // methods with frames
   MethodRunner method_;
   learn::ReplayBuffer buffer_;
-  learn::Batch batch_;                        // read by the head training until settle()
+  // Two, alternating: the head training reads its update's batch until settle()
+  std::array<learn::Batch, 2> batches_;
+  int next_batch_ = 0;
   std::vector<float> reward_;                 // (batch) what SAC trains on
   std::vector<double> stats_;                 // (method columns) of the last update
   std::optional<learn::SacStats> unsettled_;  // the last update's SAC, its heads still training
