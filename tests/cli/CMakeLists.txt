@@ -109,3 +109,9 @@ add_test(NAME cli.ReadmeResultsAreTheReportOfTheCommittedCsv
          COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/readme_results.sh --check)
 set_tests_properties(cli.ReadmeResultsAreTheReportOfTheCommittedCsv
                      PROPERTIES ENVIRONMENT LAGEA=$<TARGET_FILE:lagea>)
+# The paper row's committed report is `lagea report` of its committed run files.
+add_test(NAME cli.PaperRowReportIsTheReportOfTheCommittedRuns
+         COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/run_results.sh --check
+                 ${CMAKE_SOURCE_DIR}/docs/results/paper-row)
+set_tests_properties(cli.PaperRowReportIsTheReportOfTheCommittedRuns
+                     PROPERTIES ENVIRONMENT LAGEA=$<TARGET_FILE:lagea>)
