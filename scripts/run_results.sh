@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Long runs' small result files into the repository, and the report over all of them there.
 # Each RUN_DIR's eval.csv, summary.json, config.toml and where.jsonl (those it has) go to
-# DEST/<RUN_DIR's name>/; checkpoints, logs and event files stay behind (they are large and
-# machine-specific). Then `lagea report DEST` rewrites DEST/report/: report.md and its figures
+# DEST/<RUN_DIR's name>/, and its metrics.csv (one row per episode, megabytes at 1M steps) as
+# metrics-10k.csv: each column's mean over the episodes that end in each 10,000-step window
+# (step: the window's end; episode: its last). Checkpoints, logs and event files stay behind
+# (large and machine-specific). Then `lagea report DEST` rewrites DEST/report/: report.md and its figures
 # (the self-contained HTML is left out: it repeats the figures). Without RUN_DIRs it only
 # rewrites the report from what DEST holds; with --check it changes nothing and exits 1 when
 # DEST/report/report.md is not the report of what DEST holds (a test runs it on the paper row).
@@ -30,6 +32,24 @@ for run in "$@"; do
   for f in eval.csv summary.json config.toml where.jsonl; do
     [[ -f $run/$f ]] && cp "$run/$f" "$into/$f"
   done
+  [[ -f $run/metrics.csv ]] && python3 - "$run/metrics.csv" "$into/metrics-10k.csv" <<'PY'
+import csv, math, sys
+window = 10000
+rows = list(csv.DictReader(open(sys.argv[1])))
+groups = {}
+for r in rows:
+    groups.setdefault((int(r["step"]) + window - 1) // window * window, []).append(r)
+with open(sys.argv[2], "w", newline="") as out:
+    w = csv.DictWriter(out, fieldnames=list(rows[0].keys()) if rows else ["step"])
+    w.writeheader()
+    for end, group in sorted(groups.items()):
+        row = {"step": end, "episode": group[-1]["episode"]}
+        for c in w.fieldnames:
+            if c in row: continue
+            values = [float(r[c]) for r in group if r[c] not in ("", "nan", "-nan")]
+            row[c] = f"{sum(values) / len(values):.6g}" if values else ""
+        w.writerow(row)
+PY
   echo "$run -> $into ($(($(wc -l <"$into/eval.csv") - 1)) evaluations)"
 done
 work=$(mktemp -d)
