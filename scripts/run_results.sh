@@ -3,7 +3,8 @@
 # Each RUN_DIR's eval.csv, summary.json, config.toml and where.jsonl (those it has) go to
 # DEST/<RUN_DIR's name>/, and its metrics.csv (one row per episode, megabytes at 1M steps) as
 # metrics-10k.csv: each column's mean over the episodes that end in each 10,000-step window
-# (step: the window's end; episode: its last). Checkpoints, logs and event files stay behind
+# (step: the window's end; episode: its last), and `lagea plot`'s curves.png of the run (success,
+# return, reward terms, ρ and α, losses). Checkpoints, logs and event files stay behind
 # (large and machine-specific). Then `lagea report DEST` rewrites DEST/report/: report.md and its figures
 # (the self-contained HTML is left out: it repeats the figures). Without RUN_DIRs it only
 # rewrites the report from what DEST holds; with --check it changes nothing and exits 1 when
@@ -50,6 +51,10 @@ with open(sys.argv[2], "w", newline="") as out:
             row[c] = f"{sum(values) / len(values):.6g}" if values else ""
         w.writerow(row)
 PY
+  if [[ -f $run/metrics.csv ]]; then
+    "$lagea" plot "$run" --out "$into/curves.png" >/dev/null
+    rm -f "$into/curves.svg"  # the PNG is enough to look at; the SVG is twice its size
+  fi
   echo "$run -> $into ($(($(wc -l <"$into/eval.csv") - 1)) evaluations)"
 done
 work=$(mktemp -d)
