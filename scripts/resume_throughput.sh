@@ -17,12 +17,10 @@ read -r -a binaries <<<"${LAGEAS:-./build/lagea}"
 [[ -f $run/checkpoints/latest.ckpt ]] || { echo "no checkpoint in '$run'" >&2; exit 2; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-# the checkpoint's step, from the refusal to resume a run to fewer steps than it has done (on a
-# copy: a live run holds its directory's lock)
-cp -r "$run" "$work/run"
-done_steps=$("${binaries[0]}" train --resume "$work/run" --steps 1 2>&1 |
-  sed -n 's/.*it has done \([0-9]*\) already.*/\1/p' || true)
-[[ -n $done_steps ]] || { echo "could not read the checkpoint's step in '$run'" >&2; exit 2; }
+# the checkpoint's step, as this tree's `lagea eval` reports it (a checkpoint is replaced whole, so
+# a live run's can be read)
+done_steps=$(./build/lagea eval --run "$run" --episodes 1 --json | tail -1 |
+  python3 -c 'import json, sys; print(json.load(sys.stdin)["step"])')
 to=$((done_steps + steps))
 echo "== $run resumed to step $to, $(date -u +%F), $(nproc) cores; load before: $(cut -d' ' -f1 /proc/loadavg)"
 for round in $(seq "$rounds"); do

@@ -17,8 +17,9 @@ Command eval_command() {
             sub.add_option("--video", a->video, "write the episodes as an animated GIF");
             return [a, ep, o_episodes]() -> nlohmann::json {
               if (*ep) a->episodes = *o_episodes;
-              auto r = experiments::evaluate_run(*a);
+              auto [r, step] = experiments::evaluate_run(*a);
               return {{"run", a->run_dir},
+                      {"step", step},
                       {"episodes", r.episodes},
                       {"success", r.success_final},
                       {"success_any", r.success_any},

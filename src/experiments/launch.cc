@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "env/video.h"
+#include "experiments/trainer_state.h"
 #include "learn/sac.h"
 
 namespace lagea::experiments {
@@ -118,7 +119,7 @@ TrainOptions plan_training(const TrainArgs& args) {
   return options;
 }
 
-EvalResult evaluate_run(const EvalArgs& args, std::FILE* out) {
+RunEvaluation evaluate_run(const EvalArgs& args, std::FILE* out) {
   RunDir dir{args.run_dir};
   RunConfig config = load_run_config(dir.root);
   learn::set_torch_threads(config.train.threads);
@@ -126,7 +127,9 @@ EvalResult evaluate_run(const EvalArgs& args, std::FILE* out) {
       args.checkpoint == "latest" ? dir.latest_checkpoint() : fs::path(args.checkpoint);
   auto env = make_task_env(config.env);
   learn::Sac agent(config.sac, env->obs_dim(), env->action_dim(), 0);
-  agent.restore(learn::ArchiveReader(checkpoint.string()), "agent.");
+  learn::ArchiveReader archive(checkpoint.string());
+  agent.restore(archive, "agent.");
+  const int64_t step = checkpoint_step(archive);
   int episodes = args.episodes.value_or(env->fixed_goal() ? config.eval.episodes_fixed
                                                           : config.eval.episodes_random);
   if (episodes < 1) fail("--episodes {} must be at least 1", episodes);
@@ -143,10 +146,11 @@ EvalResult evaluate_run(const EvalArgs& args, std::FILE* out) {
   EvalResult r = evaluate(*env, policy, episodes, eval_seed(config.env.seed), record);
   if (gif) gif->close();
   if (out) {
-    fmt::print(out, "{}: {} episodes, success {:.2f} (any step {:.2f}), return {:.1f}\n",
-               checkpoint.string(), r.episodes, r.success_final, r.success_any, r.mean_return);
+    fmt::print(out, "{} (step {}): {} episodes, success {:.2f} (any step {:.2f}), return {:.1f}\n",
+               checkpoint.string(), step, r.episodes, r.success_final, r.success_any,
+               r.mean_return);
   }
-  return r;
+  return {r, step};
 }
 
 }  // namespace lagea::experiments

@@ -36,7 +36,13 @@ struct EvalArgs {
   int video_size = 256;
 };
 
-// Loads the run's configuration and agent and evaluates the deterministic policy.
-EvalResult evaluate_run(const EvalArgs& args, std::FILE* out = stdout);
+struct RunEvaluation {
+  EvalResult result;
+  int64_t step = 0;  // env steps the run had taken when the checkpoint was written
+};
+
+// Loads the run's configuration and the checkpoint's agent and evaluates the deterministic
+// policy.
+RunEvaluation evaluate_run(const EvalArgs& args, std::FILE* out = stdout);
 
 }  // namespace lagea::experiments

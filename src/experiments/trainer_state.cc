@@ -64,6 +64,10 @@ void save_trainer_state(learn::ArchiveWriter& out, TrainerState& state, const Rn
   out.put_vector("trainer.episode_actions", episode_actions);
 }
 
+int64_t checkpoint_step(const learn::ArchiveReader& in) {
+  return in.get_value<int64_t>(std::string(kPrefix) + "step");
+}
+
 void restore_trainer_state(const learn::ArchiveReader& in, TrainerState& state, Rng& rng,
                            std::vector<float>& obs, std::vector<float>& episode_actions,
                            const learn::ReplayLayout& layout, size_t num_stats) {

@@ -73,6 +73,8 @@ struct TrainerState {
 
 void save_trainer_state(learn::ArchiveWriter& out, TrainerState& state, const Rng& rng,
                         const std::vector<float>& obs, const std::vector<float>& episode_actions);
+// The env steps the run had taken when the checkpoint `in` was written (TrainerState::step).
+int64_t checkpoint_step(const learn::ArchiveReader& in);
 // Throws lagea::Error if the records do not fit `layout` and `num_stats`.
 void restore_trainer_state(const learn::ArchiveReader& in, TrainerState& state, Rng& rng,
                            std::vector<float>& obs, std::vector<float>& episode_actions,

@@ -37,6 +37,11 @@ start_run KILL
 kill -KILL "$pid"
 wait "$pid"
 [ -f "$run/checkpoints/latest.ckpt" ] || { echo "SIGKILL after warm-up: no checkpoint"; exit 1; }
+# `lagea eval` says which step the checkpoint it evaluated was written at
+"$lagea" eval --run "$run" --episodes 1 --json >"$work/eval.log" 2>&1 ||
+  { cat "$work/eval.log"; echo "eval of the warm-up checkpoint failed"; exit 1; }
+tail -1 "$work/eval.log" | grep -q '"step":100[,}]' || { cat "$work/eval.log"; exit 1; }
+grep -q "latest.ckpt (step 100): 1 episodes" "$work/eval.log" || { cat "$work/eval.log"; exit 1; }
 "$lagea" train --resume "$run" --steps 600 >"$work/resume.log" 2>&1 ||
   { cat "$work/resume.log"; echo "resume after SIGKILL failed"; exit 1; }
 grep -q '"resumed_from": *100' "$run/summary.json" || { cat "$run/summary.json"; exit 1; }
