@@ -33,8 +33,9 @@ for run in "$@"; do
   for f in eval.csv summary.json config.toml where.jsonl; do
     [[ -f $run/$f ]] && cp "$run/$f" "$into/$f"
   done
-  [[ -f $run/metrics.csv ]] && python3 - "$run/metrics.csv" "$into/metrics-10k.csv" <<'PY'
-import csv, math, sys
+  if [[ -f $run/metrics.csv ]]; then
+    python3 - "$run/metrics.csv" "$into/metrics-10k.csv" <<'PY'
+import csv, sys
 window = 10000
 rows = list(csv.DictReader(open(sys.argv[1])))
 groups = {}
@@ -51,7 +52,6 @@ with open(sys.argv[2], "w", newline="") as out:
             row[c] = f"{sum(values) / len(values):.6g}" if values else ""
         w.writerow(row)
 PY
-  if [[ -f $run/metrics.csv ]]; then
     "$lagea" plot "$run" --out "$into/curves.png" >/dev/null
     rm -f "$into/curves.svg"  # the PNG is enough to look at; the SVG is twice its size
   fi

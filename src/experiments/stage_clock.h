@@ -21,10 +21,11 @@ enum class Stage {
   kEncode,      // its image embedding
   kRecord,      // the feedback channel's record of the step
   kStore,       // the replay row
-  kSample,      // the update's batch
+  kSample,      // the update's batch (and starting relay's plain agent on it)
   kReward,      // the method's reward forward pass (and the start of its head training)
   kSac,         // SAC's update(s) (with relay, waiting for the plain agent's too)
-  kWaitHeads,   // waiting for the head training after SAC is done
+  kWaitHeads,   // waiting for the last update's head training (settle: next update, episode end,
+                // ...)
   kEpisodeEnd,  // key frames, reflection hand-off, logs
   kEval,
   kCheckpoint,
