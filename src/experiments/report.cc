@@ -120,6 +120,50 @@ bool any_of_runs(const Benchmark& b, Predicate p) {
   return std::any_of(b.runs.begin(), b.runs.end(), p);
 }
 
+// The benchmark cut to the tasks on which every method has a finished run, so that statistics
+// across methods compare them on the same tasks while a sweep is under way; `left_out` gets the
+// other tasks.
+Benchmark finished_by_every_method(const Benchmark& b, std::vector<std::string>& left_out) {
+  Benchmark common = b;
+  common.tasks.clear();
+  for (const auto& task : b.tasks) {
+    const bool every = std::all_of(b.methods.begin(), b.methods.end(), [&](const auto& m) {
+      return any_of_runs(b, [&](const ReportRun& r) {
+        return r.outcome.finished && r.outcome.run.task == task && r.outcome.run.method == m;
+      });
+    });
+    (every ? common.tasks : left_out).push_back(task);
+  }
+  std::erase_if(common.runs, [&](const ReportRun& r) {
+    return std::find(common.tasks.begin(), common.tasks.end(), r.outcome.run.task) ==
+           common.tasks.end();
+  });
+  return common;
+}
+
+// IQM and mean, P(improvement) and profiles, over the tasks every method has finished.
+std::vector<Block> across_methods_sections(const Benchmark& b, const ReportOptions& o, Rng& rng,
+                                           const fs::path& figures) {
+  std::vector<std::string> left_out;
+  const Benchmark common = finished_by_every_method(b, left_out);
+  if (common.tasks.empty()) {
+    return {
+        Paragraph{"No task has a finished run of every method yet: no statistics across "
+                  "methods."}};
+  }
+  std::vector<Block> blocks;
+  if (!left_out.empty()) {
+    blocks.push_back(Paragraph{fmt::format(
+        "The statistics across methods below pool the tasks on which every method has a "
+        "finished run: {}. Left out until then: {}.",
+        fmt::join(common.tasks, ", "), fmt::join(left_out, ", "))});
+  }
+  append(blocks, aggregate_section(common, o, rng, figures));
+  append(blocks, improvement_section(common, o, rng, figures));
+  append(blocks, profile_section(common, o, rng, figures));
+  return blocks;
+}
+
 Document report_document(const Benchmark& b, const ReportOptions& o, const fs::path& figures) {
   Rng rng(o.seed);
   Document doc;
@@ -132,9 +176,7 @@ Document report_document(const Benchmark& b, const ReportOptions& o, const fs::p
   append(doc.blocks, viewpoint_section(b));
   // the statistics and figures of no runs would be empty: a sweep reported while it runs
   if (any_of_runs(b, [](const ReportRun& r) { return r.outcome.finished; })) {
-    append(doc.blocks, aggregate_section(b, o, rng, figures));
-    append(doc.blocks, improvement_section(b, o, rng, figures));
-    append(doc.blocks, profile_section(b, o, rng, figures));
+    append(doc.blocks, across_methods_sections(b, o, rng, figures));
   } else {
     doc.blocks.push_back(Paragraph{"No run has finished yet: no statistics over runs."});
   }

@@ -140,6 +140,30 @@ TEST(Report, IsTheSameForTheSameSeed) {
   EXPECT_EQ(first, second);
 }
 
+// While a sweep is under way, a task that only some methods have finished stays in the per-task
+// tables and out of the statistics across methods, which say so.
+TEST(Report, ComparesMethodsOnTheTasksEveryMethodHasFinished) {
+  fs::path root = fixture_runs();
+  write_run(root, "door-open", "sac", 1, {0, 0, 0, 0, 1});
+  fs::path out = fresh_dir("lagea_report_partial");
+  std::string md = read_file(write_report(load_benchmark({root}), {}, out).markdown);
+  EXPECT_TRUE(has(md, "| door-open | 100.0 (0.0) | – |")) << md;  // sac first: directory order
+  EXPECT_TRUE(has(md,
+                  "pool the tasks on which every method has a finished run: push, reach. Left out "
+                  "until then: door-open."))
+      << md;
+  EXPECT_TRUE(has(md, "| sac | 4 | 0.0 [")) << md;  // the door-open run is not pooled
+  EXPECT_TRUE(has(md, "| lagea | 0.75 [")) << md;   // P(lagea > sac), as without door-open
+
+  fs::path none = fresh_dir("lagea_report_disjoint");
+  write_run(none, "reach", "sac", 1, {0, 1});
+  write_run(none, "push", "lagea", 1, {0, 1});
+  md = read_file(write_report(load_benchmark({none}), {}, out / "disjoint").markdown);
+  EXPECT_TRUE(has(md, "No task has a finished run of every method yet")) << md;
+  EXPECT_FALSE(has(md, "## IQM")) << md;
+  EXPECT_TRUE(has(md, "## Learning curves")) << md;
+}
+
 // A sweep reported before any run finished: its tables say so, no statistics or figures.
 TEST(Report, OfASweepWithNoRunFinishedYetHasItsTablesOnly) {
   fs::path out = fresh_dir("lagea_report_unfinished");
