@@ -13,7 +13,8 @@
 #   bash scripts/run_results.sh --check DEST
 #   e.g. bash scripts/run_results.sh docs/results/paper-row /work/runs/paper-row/*
 # A run still in progress is copied as it stands: its eval.csv so far, and the summary.json of
-# its last finished or interrupted session (the report shows it as unfinished).
+# its last finished or interrupted session (the report shows it as unfinished). A run in its
+# first session has no summary.json yet (train writes it when a session ends) and is refused.
 # LAGEA=path/to/lagea overrides build/lagea.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -25,7 +26,8 @@ shift
 $check && (($#)) && { echo "--check takes no RUN_DIR" >&2; exit 2; }
 for run in "$@"; do
   [[ -f $run/summary.json && -f $run/eval.csv ]] ||
-    { echo "'$run' is not a run directory with results (no summary.json or eval.csv)" >&2; exit 2; }
+    { echo "'$run' is not a run directory with results (no summary.json or eval.csv; a run in" \
+        "its first session writes summary.json when the session ends)" >&2; exit 2; }
 done
 for run in "$@"; do
   into="$dest/$(basename "$run")"
