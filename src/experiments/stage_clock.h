@@ -24,8 +24,8 @@ enum class Stage {
   kSample,      // the update's batch (and starting relay's plain agent on it)
   kReward,      // the method's reward forward pass (and the start of its head training)
   kSac,         // SAC's update(s) (with relay, waiting for the plain agent's too)
-  kWaitHeads,   // waiting for the last update's head training (settle: next update, episode end,
-                // ...)
+  kWaitHeads,   // waiting for the last update's head training, where it settles: the next
+                // update, an episode's end, an evaluation, a checkpoint
   kEpisodeEnd,  // key frames, reflection hand-off, logs
   kEval,
   kCheckpoint,
