@@ -12,9 +12,10 @@
 #   bash scripts/run_results.sh DEST [RUN_DIR...]
 #   bash scripts/run_results.sh --check DEST
 #   e.g. bash scripts/run_results.sh docs/results/paper-row /work/runs/paper-row/*
-# A run still in progress is copied as it stands: its eval.csv so far, and the summary.json of
-# its last finished or interrupted session (the report shows it as unfinished). A run in its
-# first session has no summary.json yet (train writes it when a session ends) and is refused.
+# A run still in progress is copied as it stands: its eval.csv so far, its config.toml, and the
+# summary.json of its last finished or interrupted session, which a run in its first session
+# does not have yet (train writes it as a session ends). The report shows such a run as
+# unfinished, with the step of its last evaluation.
 # LAGEA=path/to/lagea overrides build/lagea.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -25,9 +26,9 @@ dest=${1:?usage: run_results.sh [--check] DEST [RUN_DIR...]}
 shift
 $check && (($#)) && { echo "--check takes no RUN_DIR" >&2; exit 2; }
 for run in "$@"; do
-  [[ -f $run/summary.json && -f $run/eval.csv ]] ||
-    { echo "'$run' is not a run directory with results (no summary.json or eval.csv; a run in" \
-        "its first session writes summary.json when the session ends)" >&2; exit 2; }
+  [[ -f $run/eval.csv && ( -f $run/summary.json || -f $run/config.toml ) ]] ||
+    { echo "'$run' is not a run directory with results (it needs eval.csv, and summary.json" \
+        "or config.toml)" >&2; exit 2; }
 done
 for run in "$@"; do
   into="$dest/$(basename "$run")"

@@ -102,19 +102,30 @@ void describe(Benchmark& b) {
   if (b.variant.empty()) b.variant = "fixed";
 }
 
-// A run directory's (task, method, seed) and variant, from its summary.json.
+// A run directory's (task, method, seed) and variant, from its summary.json, or from its
+// config.toml while its first session trains (train writes summary.json as a session ends).
 std::pair<SweepRun, std::string> identity_of(const fs::path& dir) {
-  auto s = nlohmann::json::parse(read_file(RunDir{dir}.summary()));
+  RunDir run{dir};
+  if (!fs::exists(run.summary())) {
+    RunConfig c;
+    configure(c, run.config().string(), {});
+    return {{c.env.task, c.train.method, c.env.seed, dir}, c.env.variant};
+  }
+  auto s = nlohmann::json::parse(read_file(run.summary()));
   return {{s.value("task", ""), s.value("method", ""), s.value("seed", int64_t{0}), dir},
           s.value("variant", "fixed")};
 }
 
+bool is_run_dir(const fs::path& dir) {
+  return fs::exists(RunDir{dir}.summary()) || fs::exists(RunDir{dir}.config());
+}
+
 std::vector<fs::path> run_dirs_in(const fs::path& dir) {
-  if (fs::exists(RunDir{dir}.summary())) return {dir};
+  if (is_run_dir(dir)) return {dir};
   std::vector<fs::path> found;
   if (fs::is_directory(dir)) {
     for (const auto& e : fs::directory_iterator(dir)) {
-      if (fs::exists(RunDir{e.path()}.summary())) found.push_back(e.path());
+      if (is_run_dir(e.path())) found.push_back(e.path());
     }
   }
   std::sort(found.begin(), found.end());
@@ -169,7 +180,7 @@ Benchmark load_benchmark(const std::vector<fs::path>& dirs) {
     }
     std::vector<fs::path> runs = run_dirs_in(dir);
     if (runs.empty())
-      fail("report: '{}' holds no run (no summary.json or sweep.json)", dir.string());
+      fail("report: '{}' holds no run (no summary.json, config.toml or sweep.json)", dir.string());
     for (const auto& run_dir : runs) {
       auto [run, variant] = identity_of(run_dir);
       variants.insert(variant);

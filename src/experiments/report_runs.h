@@ -53,10 +53,10 @@ struct Benchmark {
 // Every run of the sweep's plan, in its order.
 Benchmark load_sweep(const SweepPlan& plan);
 // Each directory is an experiment directory (experiment.toml: each arm's sweep, its runs labelled
-// by arm), a sweep directory (sweep.json: its plan's runs), a run directory (summary.json) or a
-// directory of run directories; or a results.csv file (a sweep's final numbers as committed:
-// no evaluations or provenance). Methods and tasks in the order first met.
-// Throws lagea::Error for a directory holding no run.
+// by arm), a sweep directory (sweep.json: its plan's runs), a run directory (summary.json, or
+// config.toml in its first session) or a directory of run directories; or a results.csv file
+// (a sweep's final numbers as committed: no evaluations or provenance). Methods and tasks in the
+// order first met. Throws lagea::Error for a directory holding no run.
 Benchmark load_benchmark(const std::vector<std::filesystem::path>& dirs);
 
 // Appends `v` to `values` unless it is empty or there already (provenance lists keep order).

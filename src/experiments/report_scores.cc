@@ -86,12 +86,22 @@ std::vector<Block> results_blocks(const Benchmark& b) {
   }
   double wall = 0;
   size_t finished = 0;
+  std::vector<std::string> unfinished;  // each with the step of its last evaluation
   for (const auto& r : b.runs) {
-    if (r.outcome.finished) wall += r.outcome.wall_s, ++finished;
+    if (r.outcome.finished) {
+      wall += r.outcome.wall_s, ++finished;
+    } else if (!r.evals.step.empty()) {
+      unfinished.push_back(fmt::format("{} on {} seed {} at {:.0f} steps", r.outcome.run.method,
+                                       r.outcome.run.task, r.outcome.run.seed,
+                                       r.evals.step.back()));
+    }
   }
-  blocks.push_back(
-      Paragraph{fmt::format("{} of {} runs finished; summed training wall-clock {:.1f} h.",
-                            finished, b.runs.size(), wall / 3600)});
+  std::string text = fmt::format("{} of {} runs finished; summed training wall-clock {:.1f} h.",
+                                 finished, b.runs.size(), wall / 3600);
+  if (!unfinished.empty()) {
+    text += fmt::format(" Evaluated so far, not finished: {}.", fmt::join(unfinished, "; "));
+  }
+  blocks.push_back(Paragraph{text});
   return blocks;
 }
 

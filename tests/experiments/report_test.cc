@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/files.h"
+#include "experiments/run_config.h"
 #include "experiments/run_dir.h"
 #include "experiments/sweep_plan_file.h"
 #include "sweep_fixtures.h"
@@ -162,6 +163,30 @@ TEST(Report, ComparesMethodsOnTheTasksEveryMethodHasFinished) {
   EXPECT_TRUE(has(md, "No task has a finished run of every method yet")) << md;
   EXPECT_FALSE(has(md, "## IQM")) << md;
   EXPECT_TRUE(has(md, "## Learning curves")) << md;
+}
+
+// A run in its first session has config.toml and eval.csv but no summary.json yet (train
+// writes it as a session ends): the report reads who it is from config.toml, draws its curve,
+// keeps it out of the tables and says how far it has been evaluated.
+TEST(Report, ReadsARunInItsFirstSessionFromItsConfig) {
+  fs::path root = fixture_runs();
+  fs::path dir = root / "door-open-lagea-seed3";
+  write_run(dir.parent_path(), "door-open", "lagea", 3, {0, 1, 1});
+  fs::rename(root / "door-open__lagea__3", dir);
+  fs::remove(RunDir{dir}.summary());
+  RunConfig c;
+  c.env.task = "door-open", c.train.method = "lagea", c.env.seed = 3;
+  write_file_atomic(RunDir{dir}.config(), to_toml(c));
+  Benchmark b = load_benchmark({root});
+  EXPECT_EQ(b.runs.size(), 9u);
+  EXPECT_EQ(b.tasks.front(), "door-open");  // directory order
+  std::string md = read_file(write_report(b, {}, fresh_dir("lagea_report_first")).markdown);
+  EXPECT_TRUE(has(md, "| door-open | – | – |")) << md;
+  EXPECT_TRUE(has(md,
+                  "8 of 9 runs finished; summed training wall-clock 0.7 h. Evaluated so far, not "
+                  "finished: lagea on door-open seed 3 at 300 steps."))
+      << md;
+  EXPECT_TRUE(has(md, "Left out until then: door-open.")) << md;
 }
 
 // A sweep reported before any run finished: its tables say so, no statistics or figures.
