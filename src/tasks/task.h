@@ -84,10 +84,10 @@ class Task {
 
   // The task's success test on the current state (upstream thresholds).
   virtual bool success(const Scene& scene, const Configuration& config) const = 0;
-  // Dense shaped reward in [0, 1] for the oracle baseline; tasks without one return success.
-  virtual double dense_reward(const Scene& scene, const Configuration& config) const {
-    return success(scene, config) ? 1.0 : 0.0;
-  }
+  // Dense shaped reward in [0, 1]: the oracle baseline's reward and the reward probe's task
+  // progress. The default (src/tasks/task.cc): half for bringing the tcp to the object, half for
+  // bringing the object to the goal, 1 at success.
+  virtual double dense_reward(const Scene& scene, const Configuration& config) const;
 
   // Puts the scene in a state that shows the goal reached (Fetch: the object at the goal) for a
   // goal image where the expert does not get there; false where the task has none.

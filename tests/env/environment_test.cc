@@ -4,10 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <vector>
 
 #include "core/error.h"
+#include "core/rng.h"
 #include "tasks/registry.h"
 #include "upstream_assets.h"
 
@@ -215,6 +218,36 @@ TEST_P(EnvTest, DenseRewardIsBoundedAndOneAtSuccess) {
     succeeded = s.info.success;
   }
   EXPECT_TRUE(succeeded);
+}
+
+// The dense reward is progress, not success alone: along the expert's episode it ends higher
+// before the first success than it starts, above what random actions reach from the same start.
+TEST_P(EnvTest, DenseRewardRisesAlongTheExpertsEpisodeBeforeSuccess) {
+  Environment env({.task = GetParam(), .seed = 2, .reward = "dense"});
+  uint64_t seed = 2;
+  auto episode = [&](bool expert) {
+    env.reset(seed);
+    Rng rng(7);
+    std::vector<double> before;  // the rewards before the first success
+    for (int t = 0; t < env.horizon(); ++t) {
+      std::vector<float> a = env.expert_action();
+      if (!expert) {
+        for (auto& x : a) x = static_cast<float>(rng.uniform(-1, 1));
+      }
+      const Step s = env.step(a);
+      if (s.info.success) break;
+      before.push_back(s.reward);
+    }
+    return before;
+  };
+  std::vector<double> expert = episode(true);
+  while (expert.size() < 3 && seed < 20)
+    ++seed, expert = episode(true);  // FetchReach's expert may succeed at once
+  ASSERT_GE(expert.size(), 3u);
+  const std::vector<double> random = episode(false);
+  ASSERT_FALSE(random.empty());
+  EXPECT_GT(expert.back(), expert.front());
+  EXPECT_GT(expert.back(), *std::max_element(random.begin(), random.end()) - 1e-9);
 }
 
 TEST(EnvUpstream, LoadsAndStepsEveryTask) {

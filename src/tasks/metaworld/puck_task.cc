@@ -38,14 +38,6 @@ std::array<double, 4> PuckTask::object_quat(const Scene& scene) const {
   return xyzw(scene.physics->body_quat(obj_));
 }
 
-double PuckTask::dense_reward(const Scene& scene, const Configuration& config) const {
-  if (success(scene, config)) return 1.0;
-  const Vec3 obj = object_pos(scene);
-  const double reach = 1.0 - std::tanh(distance(scene.embodiment->tcp(*scene.physics), obj) / 0.1);
-  const double place = 1.0 - std::tanh(distance(obj, config.goal) / 0.1);
-  return 0.5 * reach + 0.5 * place;
-}
-
 Action PuckTask::carry_expert(const Scene& scene, const Configuration& config) const {
   const sim::Physics& p = *scene.physics;
   const Vec3 tcp = scene.embodiment->tcp(p);

@@ -16,8 +16,6 @@ class PuckTask : public Task {
   Vec3 object_pos(const Scene& scene) const override;
   std::array<double, 4> object_quat(const Scene& scene) const override;
   int grasp_body() const override { return obj_; }
-  // Half for bringing the tcp to the puck, half for bringing the puck to the goal; 1 at success.
-  double dense_reward(const Scene& scene, const Configuration& config) const override;
 
  protected:
   PuckTask(TaskInfo info, Vec3 goal_low, Vec3 goal_high)
