@@ -23,7 +23,9 @@ Command eval_command() {
                       {"episodes", r.episodes},
                       {"success", r.success_final},
                       {"success_any", r.success_any},
-                      {"return", r.mean_return}};
+                      {"return", r.mean_return},
+                      {"progress", r.progress_mean},
+                      {"progress_final", r.progress_final}};
             };
           }};
 }

@@ -96,9 +96,10 @@ Step Environment::step(std::span<const float> action) {
 
   Step out{.obs = observe(/*first=*/false), .info = make_info()};
   if (diverged) out.info.success = false;
+  if (!diverged) out.progress = task_->dense_reward(scene(), configuration_);
   const bool dense = config_.reward == "dense";
   if (dense && !diverged) {
-    out.reward = family_->dense_reward_scale * task_->dense_reward(scene(), configuration_);
+    out.reward = family_->dense_reward_scale * out.progress;
   } else if (!dense) {
     out.reward = out.info.success ? 0.0 : -1.0;  // success - 1
   }

@@ -68,6 +68,9 @@ struct Step {
   // step's (sparse -1, dense 0), and step() throws until reset(). The training loop counts it in
   // its metrics and logs a warning.
   bool diverged = false;
+  // The task's dense progress in [0, 1] (Task::dense_reward) after the action, whatever
+  // env.reward pays (0 when diverged): evaluation reports how near a policy gets where it fails.
+  double progress = 0;
   StepInfo info;
 };
 

@@ -11,9 +11,11 @@ namespace lagea::experiments {
 
 struct EvalResult {
   int episodes = 0;
-  double success_final = 0;  // fraction of episodes whose last step satisfies the success test
-  double success_any = 0;    // fraction with a success at any step
-  double mean_return = 0;    // of the environment's reward
+  double success_final = 0;   // fraction of episodes whose last step satisfies the success test
+  double success_any = 0;     // fraction with a success at any step
+  double mean_return = 0;     // of the environment's reward
+  double progress_mean = 0;   // the task's progress (env::Step), mean over each episode's steps
+  double progress_final = 0;  // the task's progress at each episode's last step
 };
 
 using Policy = std::function<void(std::span<const float> obs, std::span<float> action)>;

@@ -146,9 +146,11 @@ RunEvaluation evaluate_run(const EvalArgs& args, std::FILE* out) {
   EvalResult r = evaluate(*env, policy, episodes, eval_seed(config.env.seed), record);
   if (gif) gif->close();
   if (out) {
-    fmt::print(out, "{} (step {}): {} episodes, success {:.2f} (any step {:.2f}), return {:.1f}\n",
-               checkpoint.string(), step, r.episodes, r.success_final, r.success_any,
-               r.mean_return);
+    fmt::print(out,
+               "{} (step {}): {} episodes, success {:.2f} (any step {:.2f}), return {:.1f}, "
+               "task progress {:.3f} (final step {:.3f})\n",
+               checkpoint.string(), step, r.episodes, r.success_final, r.success_any, r.mean_return,
+               r.progress_mean, r.progress_final);
   }
   return {r, step};
 }

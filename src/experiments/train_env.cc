@@ -7,13 +7,10 @@ namespace lagea::experiments {
 namespace {
 
 EnvStep convert(env::Step&& s) {
-  return {std::move(s.obs),
-          static_cast<float>(s.reward),
-          s.terminated,
-          s.truncated,
-          s.diverged,
-          s.info.success,
-          s.info};
+  return {std::move(s.obs), static_cast<float>(s.reward),
+          s.terminated,     s.truncated,
+          s.diverged,       s.info.success,
+          s.progress,       s.info};
 }
 
 class TaskEnv final : public TrainEnv {

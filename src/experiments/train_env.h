@@ -25,6 +25,7 @@ struct EnvStep {
   bool truncated = false;   // time limit (or divergence): bootstrap, new episode
   bool diverged = false;    // the simulation diverged: the episode ends (truncated), run goes on
   bool success = false;     // the task's success test after this step
+  double progress = 0;      // the task's progress in [0, 1] after this step (env::Step)
   env::StepInfo info;       // privileged state for feedback (task environments, else default)
 };
 

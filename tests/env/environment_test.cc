@@ -250,6 +250,23 @@ TEST_P(EnvTest, DenseRewardRisesAlongTheExpertsEpisodeBeforeSuccess) {
   EXPECT_GT(expert.back(), *std::max_element(random.begin(), random.end()) - 1e-9);
 }
 
+// Step::progress is what env.reward=dense pays, unscaled, also when the reward is sparse.
+TEST_P(EnvTest, ProgressIsTheDenseRewardWhateverTheRewardPays) {
+  Environment sparse({.task = GetParam(), .seed = 2});
+  Environment dense({.task = GetParam(), .seed = 2, .reward = "dense"});
+  sparse.reset(2);
+  dense.reset(2);
+  const double scale = dense.family().dense_reward_scale;
+  for (int t = 0; t < 40; ++t) {
+    const std::vector<float> a = dense.expert_action();
+    const Step s = sparse.step(a), d = dense.step(a);
+    ASSERT_EQ(s.progress, d.progress) << t;
+    EXPECT_DOUBLE_EQ(d.reward, scale * d.progress) << t;
+    EXPECT_GE(s.progress, 0) << t;
+    EXPECT_LE(s.progress, 1) << t;
+  }
+}
+
 TEST(EnvUpstream, LoadsAndStepsEveryTask) {
   for (const auto& name : tasks::task_names()) {
     const std::string dir = upstream_assets(*tasks::resolve_task_name(name).family);

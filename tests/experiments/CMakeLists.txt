@@ -2,7 +2,7 @@ add_executable(experiments_tests probe_scores_test.cc progress_test.cc run_confi
                                  slurm_test.cc stage_clock_test.cc sweep_test.cc trainer_test.cc
                                  event_file_test.cc plot_test.cc report_stats_test.cc
                                  report_test.cc experiment_spec_test.cc
-                                 trajectory_strip_test.cc)
+                                 trajectory_strip_test.cc evaluate_test.cc)
 target_link_libraries(experiments_tests PRIVATE lagea_experiments GTest::gtest_main)
 target_include_directories(experiments_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/learn)
 # the repository's experiment specs, each checked as sweep plans
