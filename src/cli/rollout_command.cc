@@ -29,17 +29,19 @@ Command rollout_command() {
               env::Environment environment(o->env);
               const auto summary =
                   env::rollout(environment, o->rollout, [&](int i, const env::EpisodeResult& r) {
-                    std::cerr << fmt::format("episode {}/{}: final {} first success {}\n", i + 1,
-                                             o->rollout.episodes, r.final_success ? "yes" : "no",
-                                             r.first_success);
+                    std::cerr << fmt::format(
+                        "episode {}/{}: final {} first success {} progress {:.3f} (final {:.3f})\n",
+                        i + 1, o->rollout.episodes, r.final_success ? "yes" : "no", r.first_success,
+                        r.mean_progress, r.final_progress);
                   });
               const std::string variant = environment.goal_observable() ? "random" : "fixed";
               std::cout << fmt::format(
                   "{} ({}, {} policy, {} episodes from seed {}): success any-step {:.0f}%, "
-                  "final-step {:.0f}%, mean first-success step {:.1f}\n",
+                  "final-step {:.0f}%, mean first-success step {:.1f}, task progress {:.3f} "
+                  "(final step {:.3f})\n",
                   environment.task().name, variant, o->rollout.policy, o->rollout.episodes,
                   o->env.seed, 100 * summary.any_rate(), 100 * summary.final_rate(),
-                  summary.mean_first_success());
+                  summary.mean_first_success(), summary.mean_progress(), summary.final_progress());
               if (!o->rollout.video.empty()) std::cout << "wrote " << o->rollout.video << "\n";
               return {{"task", environment.task().name},
                       {"variant", variant},
@@ -50,6 +52,8 @@ Command rollout_command() {
                       {"success_any", summary.any_rate()},
                       {"success_final", summary.final_rate()},
                       {"mean_first_success_step", summary.mean_first_success()},
+                      {"progress", summary.mean_progress()},
+                      {"progress_final", summary.final_progress()},
                       {"video", o->rollout.video}};
             };
           }};

@@ -33,8 +33,20 @@ double RolloutSummary::mean_first_success() const {
   return n ? sum / n : -1.0;
 }
 
+double RolloutSummary::mean_progress() const {
+  double sum = 0;
+  for (const auto& e : episodes) sum += e.mean_progress;
+  return episodes.empty() ? 0.0 : sum / episodes.size();
+}
+
+double RolloutSummary::final_progress() const {
+  double sum = 0;
+  for (const auto& e : episodes) sum += e.final_progress;
+  return episodes.empty() ? 0.0 : sum / episodes.size();
+}
+
 RolloutSummary rollout(Environment& env, const RolloutOptions& options,
-                       const std::function<void(int, const EpisodeResult&)>& progress) {
+                       const std::function<void(int, const EpisodeResult&)>& on_episode) {
   if (options.policy != "expert" && options.policy != "random") {
     fail("--policy '{}' is invalid (expected expert or random)", options.policy);
   }
@@ -65,11 +77,14 @@ RolloutSummary rollout(Environment& env, const RolloutOptions& options,
         result.first_success = step.info.elapsed_steps;
       }
       result.any_success |= step.info.success;
+      result.mean_progress += step.progress;
       if (step.info.elapsed_steps % options.video_every == 0) record();
     }
     result.final_success = step.info.success;
+    result.final_progress = step.progress;
+    result.mean_progress /= step.info.elapsed_steps;
     summary.episodes.push_back(result);
-    if (progress) progress(i, result);
+    if (on_episode) on_episode(i, result);
   }
   if (video) video->close();
   return summary;

@@ -24,6 +24,8 @@ struct EpisodeResult {
   bool any_success = false;    // success on any step
   bool final_success = false;  // success on the last step (the horizon's, or a divergence's)
   int first_success = -1;      // 1-based step of the first success, -1 if none
+  double mean_progress = 0;    // the task's progress (Step::progress) over the episode's steps
+  double final_progress = 0;   // and at its last step
 };
 
 struct RolloutSummary {
@@ -31,10 +33,12 @@ struct RolloutSummary {
   double any_rate() const;
   double final_rate() const;
   double mean_first_success() const;  // over episodes that succeeded; -1 if none did
+  double mean_progress() const;       // of the episodes' mean_progress
+  double final_progress() const;      // of the episodes' final_progress
 };
 
-// `progress` (optional) is called after each episode with its index and result.
+// `on_episode` (optional) is called after each episode with its index and result.
 RolloutSummary rollout(Environment& env, const RolloutOptions& options,
-                       const std::function<void(int, const EpisodeResult&)>& progress = {});
+                       const std::function<void(int, const EpisodeResult&)>& on_episode = {});
 
 }  // namespace lagea::env

@@ -35,6 +35,18 @@ TEST_P(ExpertTest, RandomPolicyRarelySucceeds) {
   EXPECT_LE(summary.final_rate(), easy ? 0.5 : 0.0);
 }
 
+// Rollouts report the task's progress (Step::progress): the expert ends nearer than random
+// flailing, and a Meta-World expert's last step, a success, is progress 1.
+TEST_P(ExpertTest, ExpertEndsWithMoreProgressThanRandomActions) {
+  Environment env({.task = GetParam(), .variant = "random"});
+  const auto expert = rollout(env, {.policy = "expert", .episodes = 3, .seed = 100});
+  const auto random = rollout(env, {.policy = "random", .episodes = 3, .seed = 100});
+  EXPECT_GT(expert.final_progress(), random.final_progress());
+  EXPECT_GT(expert.mean_progress(), 0);
+  EXPECT_LE(expert.mean_progress(), expert.final_progress());
+  if (env.family().name == "metaworld") EXPECT_EQ(expert.final_progress(), 1);
+}
+
 TEST_P(ExpertTest, GoalImageIsTheFirstSuccessFrame) {
   const EnvConfig config{.task = GetParam(), .variant = "fixed", .seed = 4};
   const std::string camera = tasks::resolve_task_name(GetParam()).family->default_camera;
