@@ -71,6 +71,18 @@ bool cut_to_lines(const fs::path& path, int64_t lines) {
 
 CsvLog::CsvLog(fs::path path, const std::vector<std::string>& header, int64_t resume_rows)
     : path_(std::move(path)), columns_(static_cast<int>(header.size())) {
+  const std::string header_line = fmt::format("{}", fmt::join(header, ","));
+  if (resume_rows >= 0) {
+    // Rows of another layout appended to this one would make a file no reader can trust.
+    std::ifstream in(path_);
+    std::string first;
+    if (std::getline(in, first) && first != header_line) {
+      fail(
+          "cannot resume '{}': its columns ({}) are not the ones this build writes ({}); resume "
+          "it with the build that started it (where.jsonl names its commit)",
+          path_.string(), first, header_line);
+    }
+  }
   if (resume_rows >= 0 && !cut_to_lines(path_, resume_rows + 1)) {
     fail("cannot resume '{}': the checkpoint expects at least {} rows in it", path_.string(),
          resume_rows);
@@ -79,7 +91,7 @@ CsvLog::CsvLog(fs::path path, const std::vector<std::string>& header, int64_t re
   if (!file_) fail("cannot write '{}': {}", path_.string(), std::strerror(errno));
   rows_ = std::max<int64_t>(resume_rows, 0);
   if (resume_rows < 0) {
-    std::string line = fmt::format("{}\n", fmt::join(header, ","));
+    const std::string line = header_line + "\n";
     std::fputs(line.c_str(), file_);
     std::fflush(file_);
   }

@@ -69,7 +69,8 @@ bool cut_to_lines(const std::filesystem::path& path, int64_t lines);
 class CsvLog {
  public:
   // Creates the file with `header`, or, with resume_rows >= 0, cuts an existing file back to
-  // its header and that many rows (what a checkpoint recorded) and appends after them.
+  // its header and that many rows (what a checkpoint recorded) and appends after them. A file
+  // whose header is not `header` is refused, unchanged.
   CsvLog(std::filesystem::path path, const std::vector<std::string>& header,
          int64_t resume_rows = -1);
   ~CsvLog();

@@ -179,6 +179,25 @@ TEST_F(TrainerTest, ResumeToFewerStepsThanDoneIsRefused) {
   EXPECT_EQ(read_csv(RunDir{dir}.metrics()).rows.size(), 15u);  // untouched
 }
 
+// A run whose log was written by a build with other columns is refused, its files unchanged:
+// appending this build's rows would leave a CSV of two layouts.
+TEST_F(TrainerTest, ResumeRefusesALogOfOtherColumns) {
+  fs::path dir = root_ / "run";
+  run(dir, 300);
+  const fs::path metrics = RunDir{dir}.metrics();
+  std::string text = read_file(metrics);
+  text.replace(0, text.find(','), "env_step");  // the first column renamed
+  std::ofstream(metrics, std::ios::binary) << text;
+  try {
+    run(dir, 400, /*resume=*/true);
+    FAIL() << "resumed onto a metrics.csv of other columns";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("not the ones this build writes"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(read_file(metrics), text);
+}
+
 // Two processes on one run would interleave their log rows; the second is refused by name.
 TEST_F(TrainerTest, ARunDirInUseIsRefusedNamingTheHolder) {
   fs::path dir = root_ / "run";
