@@ -10,18 +10,20 @@ namespace {
 
 constexpr uint64_t kRandomPolicyStream = 1;  // Rng::derive stream of the random policy
 
-}  // namespace
-
-double RolloutSummary::any_rate() const {
-  int n = 0;
-  for (const auto& e : episodes) n += e.any_success;
-  return episodes.empty() ? 0.0 : static_cast<double>(n) / episodes.size();
+// The mean of one field over the episodes (0 when there are none).
+template <class Field>
+double mean_over(const std::vector<EpisodeResult>& episodes, Field EpisodeResult::*field) {
+  double sum = 0;
+  for (const auto& e : episodes) sum += e.*field;
+  return episodes.empty() ? 0.0 : sum / episodes.size();
 }
 
+}  // namespace
+
+double RolloutSummary::any_rate() const { return mean_over(episodes, &EpisodeResult::any_success); }
+
 double RolloutSummary::final_rate() const {
-  int n = 0;
-  for (const auto& e : episodes) n += e.final_success;
-  return episodes.empty() ? 0.0 : static_cast<double>(n) / episodes.size();
+  return mean_over(episodes, &EpisodeResult::final_success);
 }
 
 double RolloutSummary::mean_first_success() const {
@@ -34,15 +36,11 @@ double RolloutSummary::mean_first_success() const {
 }
 
 double RolloutSummary::mean_progress() const {
-  double sum = 0;
-  for (const auto& e : episodes) sum += e.mean_progress;
-  return episodes.empty() ? 0.0 : sum / episodes.size();
+  return mean_over(episodes, &EpisodeResult::mean_progress);
 }
 
 double RolloutSummary::final_progress() const {
-  double sum = 0;
-  for (const auto& e : episodes) sum += e.final_progress;
-  return episodes.empty() ? 0.0 : sum / episodes.size();
+  return mean_over(episodes, &EpisodeResult::final_progress);
 }
 
 RolloutSummary rollout(Environment& env, const RolloutOptions& options,

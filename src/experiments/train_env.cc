@@ -7,10 +7,14 @@ namespace lagea::experiments {
 namespace {
 
 EnvStep convert(env::Step&& s) {
-  return {std::move(s.obs), static_cast<float>(s.reward),
-          s.terminated,     s.truncated,
-          s.diverged,       s.info.success,
-          s.progress,       s.info};
+  return {.obs = std::move(s.obs),
+          .reward = static_cast<float>(s.reward),
+          .terminated = s.terminated,
+          .truncated = s.truncated,
+          .diverged = s.diverged,
+          .success = s.info.success,
+          .progress = s.progress,
+          .info = s.info};
 }
 
 class TaskEnv final : public TrainEnv {
