@@ -83,8 +83,9 @@ void Progress::eval(int64_t step, const EvalResult& r) {
   double sps = steps_per_s();
   fmt::print(
       out_,
-      "step {}/{}  eval success {:.2f} (any step {:.2f}) return {:.1f}  {:.0f} steps/s  ETA {}{}\n",
-      step, total_, r.success_final, r.success_any, r.mean_return, sps,
+      "step {}/{}  eval success {:.2f} (any step {:.2f}) return {:.1f} progress {:.2f}  {:.0f} "
+      "steps/s  ETA {}{}\n",
+      step, total_, r.success_final, r.success_any, r.mean_return, r.progress_mean, sps,
       sps > 0 ? duration(eta_s()) : "-", feedback_);
   std::fflush(out_);
 }

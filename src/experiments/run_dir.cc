@@ -69,18 +69,65 @@ bool cut_to_lines(const fs::path& path, int64_t lines) {
   return true;
 }
 
+namespace {
+
+std::vector<std::string> split_header(const std::string& line) {
+  std::vector<std::string> out;
+  std::istringstream in(line);
+  for (std::string cell; std::getline(in, cell, ',');) out.push_back(cell);
+  return out;
+}
+
+// Whether `header` is `old` with columns appended (a later build's log of an earlier run).
+bool extends(const std::vector<std::string>& header, const std::vector<std::string>& old) {
+  return old.size() < header.size() && std::equal(old.begin(), old.end(), header.begin());
+}
+
+// Rewrites the log at `path` with `header` and its first `rows` rows, each padded with nan (not
+// measured when it was written) in the columns `header` adds; atomically, so that a failure
+// leaves the log as it was.
+void widen_log(const fs::path& path, const std::vector<std::string>& header, size_t old_columns,
+               int64_t rows) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line, padding;
+  for (size_t i = old_columns; i < header.size(); ++i) padding += ",nan";
+  std::string text = fmt::format("{}\n", fmt::join(header, ","));
+  std::getline(in, line);
+  for (int64_t n = 0; n < rows; ++n) {
+    if (!std::getline(in, line) || in.eof()) {
+      fail("cannot resume '{}': the checkpoint expects at least {} rows in it", path.string(),
+           rows);
+    }
+    text += line + padding + "\n";
+  }
+  in.close();
+  write_file_atomic(path, text);
+  fmt::print(stderr,
+             "lagea: note: {} gains the column(s) {} this build writes; its {} rows so far have "
+             "nan there\n",
+             path.string(), fmt::join(header.begin() + old_columns, header.end(), ", "), rows);
+}
+
+}  // namespace
+
 CsvLog::CsvLog(fs::path path, const std::vector<std::string>& header, int64_t resume_rows)
     : path_(std::move(path)), columns_(static_cast<int>(header.size())) {
   const std::string header_line = fmt::format("{}", fmt::join(header, ","));
   if (resume_rows >= 0) {
-    // Rows of another layout appended to this one would make a file no reader can trust.
+    // Rows of another layout appended to this one would make a file no reader can trust; a
+    // layout that only adds columns at the end is widened instead, losing nothing.
     std::ifstream in(path_);
     std::string first;
     if (std::getline(in, first) && first != header_line) {
-      fail(
-          "cannot resume '{}': its columns ({}) are not the ones this build writes ({}); resume "
-          "it with the build that started it (where.jsonl names its commit)",
-          path_.string(), first, header_line);
+      in.close();
+      std::vector<std::string> old = split_header(first);
+      if (!extends(header, old)) {
+        fail(
+            "cannot resume '{}': its columns ({}) are not the ones this build writes ({}); "
+            "resume it with the build that started it (where.jsonl names its commit)",
+            path_.string(), first, header_line);
+      }
+      widen_log(path_, header, old.size(), resume_rows);
     }
   }
   if (resume_rows >= 0 && !cut_to_lines(path_, resume_rows + 1)) {
@@ -123,8 +170,7 @@ CsvTable read_csv(const fs::path& path) {
   CsvTable table;
   std::string line, cell;
   if (!std::getline(in, line)) fail("'{}' is empty (expected a CSV header)", path.string());
-  std::istringstream head(line);
-  while (std::getline(head, cell, ',')) table.header.push_back(cell);
+  table.header = split_header(line);
   for (int n = 2; std::getline(in, line); ++n) {
     std::vector<double> row;
     std::istringstream cells(line);

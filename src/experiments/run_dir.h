@@ -70,7 +70,9 @@ class CsvLog {
  public:
   // Creates the file with `header`, or, with resume_rows >= 0, cuts an existing file back to
   // its header and that many rows (what a checkpoint recorded) and appends after them. A file
-  // whose header is not `header` is refused, unchanged.
+  // whose header is `header` without its last columns (an earlier build's) is widened: the new
+  // header, each row padded with nan there, a note on stderr. Any other header is refused, the
+  // file unchanged.
   CsvLog(std::filesystem::path path, const std::vector<std::string>& header,
          int64_t resume_rows = -1);
   ~CsvLog();

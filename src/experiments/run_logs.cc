@@ -14,8 +14,11 @@ const std::vector<std::string> kEpisodeColumns = {"step",        "episode", "ret
 // The means of learn::SacStats, in TrainerState::episode_losses order.
 const std::vector<std::string> kSacColumns = {"critic_loss", "actor_loss", "alpha_loss",
                                               "alpha",       "q",          "entropy"};
-const std::vector<std::string> kEvalColumns = {"step",        "episodes", "success",
-                                               "success_any", "return",   "wall_s"};
+// task_progress: the task's dense progress (env::Step), the episodes' mean over their steps and at
+// their last step; it shows a policy getting nearer before any success.
+const std::vector<std::string> kEvalColumns = {
+    "step",   "episodes", "success",       "success_any",
+    "return", "wall_s",   "task_progress", "task_progress_final"};
 
 std::vector<std::string> metrics_header(const std::vector<std::string>& stat_columns,
                                         const std::vector<std::string>& count_columns) {
@@ -88,8 +91,9 @@ void RunLogs::episode(const TrainerState& s, double seconds, std::span<const dou
 }
 
 void RunLogs::eval(int64_t step, const EvalResult& r, double wall_s) {
-  std::vector<double> row = {double(step),  double(r.episodes), r.success_final,
-                             r.success_any, r.mean_return,      wall_s};
+  std::vector<double> row = {double(step),    double(r.episodes), r.success_final,
+                             r.success_any,   r.mean_return,      wall_s,
+                             r.progress_mean, r.progress_final};
   eval_->row(row);
   events_->scalars(step, eval_tags_, row);
 }

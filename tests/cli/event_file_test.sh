@@ -27,8 +27,8 @@ train --resume "$run" --steps 2000
 
 # the figures: PNG sizes read from their headers, the SVG's and card's text looked for
 png_size() { "$python" -c 'import struct,sys; print("%dx%d" % struct.unpack(">II", open(sys.argv[1],"rb").read()[16:24]))' "$1"; }
-[ "$(png_size "$run/curves.png")" = 1400x1260 ] || { echo "curves.png is $(png_size "$run/curves.png")"; exit 1; }
-for text in "Alignment losses" "eval, any step" "ρ"; do
+[ "$(png_size "$run/curves.png")" = 1400x1660 ] || { echo "curves.png is $(png_size "$run/curves.png")"; exit 1; }
+for text in "Alignment losses" "eval, any step" "Task progress" "ρ"; do
   grep -q "$text" "$run/curves.svg" || { echo "curves.svg has no '$text'"; exit 1; }
 done
 [ -f "$run/cards/episode_2.png" ] || { ls "$run/cards"; echo "the resumed run drew no card"; exit 1; }

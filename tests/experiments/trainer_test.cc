@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/files.h"
@@ -196,6 +197,35 @@ TEST_F(TrainerTest, ResumeRefusesALogOfOtherColumns) {
         << e.what();
   }
   EXPECT_EQ(read_file(metrics), text);
+}
+
+// A run logged by a build without eval.csv's last two columns resumes on this one: the file gets
+// this build's header, its rows keep their values with nan (not measured) in the new columns,
+// and the resumed evaluations fill them.
+TEST_F(TrainerTest, ResumeWidensALogWhoseColumnsThisBuildExtends) {
+  fs::path dir = root_ / "run";
+  run(dir, 300);
+  const fs::path eval = RunDir{dir}.eval();
+  const CsvTable before = read_csv(eval);
+  std::string old_layout;
+  std::istringstream lines(read_file(eval));
+  for (std::string line; std::getline(lines, line);) {
+    for (int cut = 0; cut < 2; ++cut) line.erase(line.rfind(','));
+    old_layout += line + "\n";
+  }
+  std::ofstream(eval, std::ios::binary) << old_layout;
+  run(dir, 400, /*resume=*/true);
+  const CsvTable after = read_csv(eval);
+  EXPECT_EQ(after.header, before.header);
+  // evaluations at 100 and 200 from the first session (its closing one at 300 came after the
+  // checkpoint), then 300 and the closing 400
+  ASSERT_EQ(after.rows.size(), 4u);
+  const int progress = after.column("task_progress"), last = after.column("task_progress_final");
+  for (size_t row = 0; row < 2; ++row) {
+    EXPECT_TRUE(std::isnan(after.rows[row][progress]) && std::isnan(after.rows[row][last]));
+    for (int c = 0; c < progress; ++c) EXPECT_EQ(after.rows[row][c], before.rows[row][c]);
+  }
+  EXPECT_FALSE(std::isnan(after.rows[3][progress]) || std::isnan(after.rows[3][last]));
 }
 
 // Two processes on one run would interleave their log rows; the second is refused by name.
