@@ -1,7 +1,7 @@
 add_library(lagea_cli_lib commands.cc parse.cc render_command.cc
             tasks_command.cc rollout_command.cc goal_image_command.cc)
 target_sources(lagea_cli_lib PRIVATE probe_encoder_command.cc probe_reward_command.cc
-               fit_encoder_command.cc)
+               probe_run_command.cc fit_encoder_command.cc)
 target_sources(lagea_cli_lib PRIVATE train_command.cc eval_command.cc plot_command.cc
                episode_card_command.cc)
 target_link_libraries(lagea_cli_lib PUBLIC lagea_experiments)

@@ -20,6 +20,10 @@ struct Command {
 // The table of all subcommands (commands.cc): adding one touches one place.
 const std::vector<Command>& commands();
 
+// This process's command line as "lagea probe-reward --task all ...", for a report to say what
+// made it.
+std::string command_line();
+
 // Each subcommand's registration, one per file.
 Command render_command();
 Command tasks_command();
@@ -28,6 +32,7 @@ Command goal_image_command();
 Command probe_encoder_command();
 Command fit_encoder_command();
 Command probe_reward_command();
+Command probe_run_command();
 Command train_command();
 Command eval_command();
 Command plot_command();

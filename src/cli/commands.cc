@@ -1,4 +1,5 @@
 #include "cli/command.h"
+#include "core/files.h"
 
 namespace lagea::cli {
 
@@ -13,6 +14,7 @@ const std::vector<Command>& commands() {
       probe_encoder_command(),
       fit_encoder_command(),
       probe_reward_command(),
+      probe_run_command(),
       train_command(),
       eval_command(),
       plot_command(),
@@ -25,6 +27,17 @@ const std::vector<Command>& commands() {
   };
   // clang-format on
   return table;
+}
+
+std::string command_line() {
+  std::string text = read_file("/proc/self/cmdline"), out = "lagea";
+  size_t end = text.find('\0');  // skip the program's own path
+  while (end != std::string::npos && end + 1 < text.size()) {
+    size_t next = text.find('\0', end + 1);
+    out += " " + text.substr(end + 1, next - end - 1);
+    end = next;
+  }
+  return out;
 }
 
 }  // namespace lagea::cli

@@ -62,18 +62,6 @@ void add_options(CLI::App& sub, ProbeRewardOptions& o) {
       "failure steps. See docs/probe.md.");
 }
 
-// "lagea probe-reward --task all ...": the report says what made it.
-std::string command_line() {
-  std::string text = read_file("/proc/self/cmdline"), out = "lagea";
-  size_t end = text.find('\0');  // skip the program's own path
-  while (end != std::string::npos && end + 1 < text.size()) {
-    size_t next = text.find('\0', end + 1);
-    out += " " + text.substr(end + 1, next - end - 1);
-    end = next;
-  }
-  return out;
-}
-
 // A comma-separated list of tasks, families or "all"; each name checked before anything is
 // recorded (an unknown one fails naming the known ones).
 std::vector<std::string> probe_tasks(const std::string& spec) {
@@ -114,7 +102,7 @@ Command probe_reward_command() {
             std::fflush(stdout);
             results.push_back(experiments::probe_rewards(config, o->probe, o->variants,
                                                          o->out / "feedback" / task, stdout));
-            std::string table = experiments::probe_markdown(results.back(), o->probe);
+            std::string table = experiments::probe_markdown(results.back());
             fmt::print("\n{}", table);
             report += table;
             json.push_back(experiments::to_json(results.back()));

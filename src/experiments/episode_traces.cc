@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cstring>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
@@ -66,6 +67,18 @@ std::string lines_before(const fs::path& path, int64_t episode) {
   return kept;
 }
 
+// Each line of the traces file at `path` parsed; a torn last line of a killed run is skipped.
+void for_each_line(const fs::path& path, const std::function<void(json&)>& f) {
+  if (!fs::exists(path)) {
+    fail("'{}' does not exist (runs of this version log every episode there)", path.string());
+  }
+  std::istringstream in(read_file(path));
+  for (std::string line; std::getline(in, line);) {
+    json j = json::parse(line, nullptr, false);
+    if (!j.is_discarded()) f(j);
+  }
+}
+
 }  // namespace
 
 EpisodeTraces::EpisodeTraces(fs::path path, int64_t resume_episode) : path_(std::move(path)) {
@@ -81,24 +94,24 @@ void EpisodeTraces::write(const EpisodeTrace& trace) {
 }
 
 EpisodeTrace read_episode_trace(const fs::path& path, int64_t episode) {
-  if (!fs::exists(path)) {
-    fail("'{}' does not exist (runs of this version log every episode there)", path.string());
-  }
-  std::istringstream in(read_file(path));
   std::optional<json> found;
   int64_t first = -1, last = -1;
-  for (std::string line; std::getline(in, line);) {
-    json j = json::parse(line, nullptr, false);
-    if (j.is_discarded()) continue;  // a torn last line of a killed run
+  for_each_line(path, [&](json& j) {
     last = j.at("episode").get<int64_t>();
     if (first < 0) first = last;
     if (last == episode || episode < 0) found = std::move(j);
-  }
+  });
   if (!found) {
     fail("'{}' has no episode {} (it holds episodes {} to {})", path.string(), episode, first,
          last);
   }
   return from_json(*found);
+}
+
+std::vector<EpisodeTrace> read_episode_traces(const fs::path& path) {
+  std::vector<EpisodeTrace> out;
+  for_each_line(path, [&](json& j) { out.push_back(from_json(j)); });
+  return out;
 }
 
 }  // namespace lagea::experiments

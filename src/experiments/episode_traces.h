@@ -40,5 +40,7 @@ class EpisodeTraces {
 // The trace of `episode` in `path` (-1: the last one); throws lagea::Error naming the episodes
 // the file holds when it has no such line.
 EpisodeTrace read_episode_trace(const std::filesystem::path& path, int64_t episode);
+// Every trace in `path`, in episode order; throws lagea::Error when the file does not exist.
+std::vector<EpisodeTrace> read_episode_traces(const std::filesystem::path& path);
 
 }  // namespace lagea::experiments

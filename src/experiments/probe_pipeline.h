@@ -27,6 +27,8 @@ class ProbePipeline {
   std::vector<int64_t> add(const ProbeEpisode& episode);
   // `updates` head updates, as the loop trains the heads, on batches sampled from the rows so far.
   void train(int updates, Rng& rng);
+  // The method's state (heads, stores, statistics) as a training run's checkpoint holds it.
+  void restore(const learn::ArchiveReader& checkpoint) { method_.restore(checkpoint); }
   // The method's reward terms on `rows` as one batch, the heads as they are now.
   MethodRunner::RewardTerms score(std::span<const int64_t> rows);
 

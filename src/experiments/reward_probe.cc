@@ -6,12 +6,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <optional>
 
 #include "core/error.h"
 #include "core/nearest.h"
 #include "core/rng_streams.h"
+#include "experiments/episode_traces.h"
 #include "experiments/probe_pipeline.h"
+#include "experiments/run_dir.h"
+#include "experiments/trainer_state.h"
+#include "learn/archive.h"
 
 namespace lagea::experiments {
 namespace {
@@ -35,21 +40,19 @@ void append(std::vector<T>& to, std::span<const T> values) {
   to.insert(to.end(), values.begin(), values.end());
 }
 
-// The expert, each action replaced by a uniform random one with probability `epsilon`.
-ProbeEpisode record_episode(TrainEnv& env, FrameEncoder& frames, uint64_t seed, double epsilon,
-                            Rng& rng) {
-  ProbeEpisode e{.seed = seed, .epsilon = epsilon};
+// Sets the action of step t; false when the episode has no step t.
+using ActionSource = std::function<bool(int t, std::vector<float>& action)>;
+
+// An episode from `seed` with the actions of `act`, until they or the episode end.
+ProbeEpisode record_episode(TrainEnv& env, FrameEncoder& frames, uint64_t seed, double quality,
+                            const ActionSource& act) {
+  ProbeEpisode e{.seed = seed, .quality = quality};
   EnvStep s = env.reset(seed);
   frames.reset(env);
   append<float>(e.obs, s.obs);
   append<float>(e.frames, frames.after());
   std::vector<float> action(env.action_dim());
-  do {
-    if (rng.uniform(0, 1) < epsilon) {
-      for (auto& a : action) a = static_cast<float>(rng.uniform(-1, 1));
-    } else {
-      action = env.expert_action();
-    }
+  for (int t = 0; !s.terminated && !s.truncated && act(t, action); ++t) {
     s = env.step(action);
     frames.step(env, s.success);
     append<float>(e.actions, action);
@@ -59,8 +62,32 @@ ProbeEpisode record_episode(TrainEnv& env, FrameEncoder& frames, uint64_t seed, 
     e.terminated.push_back(s.terminated);
     e.progress.push_back(s.reward);
     e.infos.push_back(s.info);
-  } while (!s.terminated && !s.truncated);
+  }
   return e;
+}
+
+// The expert, each action replaced by a uniform random one with probability `epsilon`.
+ProbeEpisode record_expert_episode(TrainEnv& env, FrameEncoder& frames, uint64_t seed,
+                                   double epsilon, Rng& rng) {
+  return record_episode(env, frames, seed, 1.0 - epsilon, [&](int, std::vector<float>& action) {
+    if (rng.uniform(0, 1) < epsilon) {
+      for (auto& a : action) a = static_cast<float>(rng.uniform(-1, 1));
+    } else {
+      action = env.expert_action();
+    }
+    return true;
+  });
+}
+
+// A training episode of a run again, from its reset seed and actions.
+ProbeEpisode replay_trace(TrainEnv& env, FrameEncoder& frames, const EpisodeTrace& trace,
+                          double quality) {
+  return record_episode(env, frames, trace.seed, quality, [&](int t, std::vector<float>& action) {
+    if (t >= trace.length()) return false;
+    auto from = trace.actions.begin() + int64_t(t) * trace.action_dim;
+    action.assign(from, from + trace.action_dim);
+    return true;
+  });
 }
 
 std::vector<ScoredEpisode> scored(const std::vector<const ProbeEpisode*>& episodes) {
@@ -68,29 +95,48 @@ std::vector<ScoredEpisode> scored(const std::vector<const ProbeEpisode*>& episod
   for (const auto* e : episodes) {
     double progress = 0;
     for (double p : e->progress) progress += p / e->steps();
-    out.push_back({1.0 - e->epsilon, progress, e->success, e->progress, {}});
+    out.push_back({e->quality, progress, e->success, e->progress, {}});
+  }
+  return out;
+}
+
+// -||e - g||: how near the frame after each step is to the goal image `goal` in the image
+// encoder's space (what FuRL's ranking orders frames by before the first success).
+std::vector<double> goal_nearness(const ProbeEpisode& e, std::span<const float> goal) {
+  const size_t D = goal.size();
+  std::vector<double> out;
+  for (int t = 0; t < e.steps(); ++t) {
+    double sq = 0;
+    for (size_t k = 0; k < D; ++k) sq += std::pow(e.frames[(t + 1) * D + k] - goal[k], 2);
+    out.push_back(-std::sqrt(sq));
   }
   return out;
 }
 
 // Task progress, its change per step and uniform noise: the probe's calibration (a potential
-// should score like the first, a delta reward like the second, nothing should score below noise).
-VariantScores reference_scores(const std::vector<const ProbeEpisode*>& heldout, double discount,
-                               Rng& rng) {
-  std::vector<ScoredEpisode> progress = scored(heldout), change = progress, noise = progress;
+// should score like the first, a delta reward like the second, nothing should score below noise);
+// and the frames' nearness to the goal image, what every goal-image method builds on.
+VariantScores reference_scores(const std::vector<const ProbeEpisode*>& heldout,
+                               std::span<const float> goal, double discount, Rng& rng) {
+  std::vector<ScoredEpisode> progress = scored(heldout), change = progress, noise = progress,
+                             nearness = progress;
   for (size_t i = 0; i < heldout.size(); ++i) {
     const std::vector<double>& p = heldout[i]->progress;
     progress[i].signal = p;
+    nearness[i].signal = goal_nearness(*heldout[i], goal);
     for (size_t t = 0; t < p.size(); ++t) {
       change[i].signal.push_back(t == 0 ? 0.0 : p[t] - p[t - 1]);
       noise[i].signal.push_back(rng.uniform(0, 1));
     }
   }
   return {.variant = "reference",
-          .what = "task progress (the dense reward), its change per step, uniform noise",
+          .what =
+              "task progress (the dense reward), its change per step, uniform noise, the "
+              "frame embedding's nearness to the goal image's (-L2)",
           .signals = {score_signal("task_progress", progress, discount),
                       score_signal("task_progress_change", change, discount),
-                      score_signal("random", noise, discount)}};
+                      score_signal("random", noise, discount),
+                      score_signal("goal_image_nearness", nearness, discount)}};
 }
 
 RunConfig variant_config(const RunConfig& base, const ProbeVariant& v) {
@@ -101,6 +147,22 @@ RunConfig variant_config(const RunConfig& base, const ProbeVariant& v) {
     fail("probe variant '{}': method '{}' has no learned reward to probe", v.name, v.method);
   }
   return c;
+}
+
+// The method's reward terms on the `rows` of the `heldout` episodes, scored, into `out`.
+void score_rows(ProbePipeline& pipeline, const std::vector<const ProbeEpisode*>& heldout,
+                const std::vector<int64_t>& rows, double discount, VariantScores& out) {
+  MethodRunner::RewardTerms terms = pipeline.score(rows);
+  out.stats = std::move(terms.stats);
+  for (const auto& [name, values] : terms.terms) {
+    std::vector<ScoredEpisode> episodes = scored(heldout);
+    auto next = values.begin();
+    for (size_t i = 0; i < heldout.size(); ++i) {
+      episodes[i].signal.assign(next, next + heldout[i]->steps());
+      next += heldout[i]->steps();
+    }
+    out.signals.push_back(score_signal(name, episodes, discount));
+  }
 }
 
 // Trains the variant's heads on the training episodes, then scores the held-out ones' rows as
@@ -125,18 +187,56 @@ VariantScores probe_variant(const RunConfig& base, const ProbeVariant& v, const 
     heldout.push_back(&e);
     for (int64_t r : pipeline.add(e)) rows.push_back(r);
   }
-  MethodRunner::RewardTerms terms = pipeline.score(rows);
-  out.stats = std::move(terms.stats);
-  for (const auto& [name, values] : terms.terms) {
-    std::vector<ScoredEpisode> episodes = scored(heldout);
-    auto next = values.begin();
-    for (size_t i = 0; i < heldout.size(); ++i) {
-      episodes[i].signal.assign(next, next + heldout[i]->steps());
-      next += heldout[i]->steps();
-    }
-    out.signals.push_back(score_signal(name, episodes, c.sac.gamma));
-  }
+  score_rows(pipeline, heldout, rows, c.sac.gamma, out);
   return out;
+}
+
+// The result's episodes, seeds and successes, and its reference row (task progress, noise,
+// nearness to the goal image `goal`).
+RewardProbeResult new_result(const RunConfig& config, const ProbeData& data,
+                             std::span<const float> goal) {
+  RewardProbeResult result{config.env.task, config.env.variant};
+  result.record_s = data.record_s;
+  std::vector<const ProbeEpisode*> heldout;
+  for (const auto& e : data.episodes) {
+    (e.heldout ? result.heldout_seeds : result.train_seeds).push_back(e.seed);
+    if (!e.heldout) continue;
+    heldout.push_back(&e);
+    result.heldout_successes += std::find(e.success.begin(), e.success.end(), 1) != e.success.end();
+  }
+  Rng noise = probe_rng(config.env.seed, ProbeDraws::kNoise);
+  result.rows.push_back(reference_scores(heldout, goal, config.sac.gamma, noise));
+  return result;
+}
+
+// `count` of the traces in `path`, evenly spaced from the first to the last.
+std::vector<EpisodeTrace> spaced_traces(const fs::path& path, int count) {
+  std::vector<EpisodeTrace> all = read_episode_traces(path);
+  if (all.size() < 2)
+    fail("'{}' holds {} episode(s); the run probe needs two", path.string(), all.size());
+  std::vector<EpisodeTrace> out;
+  const int n = std::min<int>(count, static_cast<int>(all.size()));
+  for (int i = 0; i < n; ++i) out.push_back(std::move(all[i * (all.size() - 1) / (n - 1)]));
+  return out;
+}
+
+// A replayed episode must end as it did in training (metrics.csv's success_any): otherwise the
+// scene, the task or the build differ from the run's, and the probe would score other states.
+void check_replay(const CsvTable& metrics, const EpisodeTrace& trace, const ProbeEpisode& e,
+                  const fs::path& run_dir) {
+  const int episode = metrics.column("episode"), any = metrics.column("success_any");
+  const bool replayed = std::find(e.success.begin(), e.success.end(), 1) != e.success.end();
+  for (const auto& row : metrics.rows) {
+    if (row[episode] != trace.episode) continue;
+    if (replayed == (row[any] != 0)) return;
+    fail(
+        "replaying episode {} of '{}' {} a success, where in training it {}: the scene, task or "
+        "build differ from the run's (where.jsonl names its commit)",
+        trace.episode, run_dir.string(), replayed ? "reaches" : "does not reach",
+        replayed ? "did not" : "did");
+  }
+  fail("'{}' has no row of episode {}, which episodes.jsonl holds",
+       RunDir{run_dir}.metrics().string(), trace.episode);
 }
 
 }  // namespace
@@ -207,7 +307,7 @@ ProbeData record_probe_episodes(TrainEnv& env, FrameEncoder& frames,
     int n = heldout ? config.heldout_episodes : config.train_episodes;
     for (double epsilon : config.epsilons) {
       for (int i = 0; i < n; ++i) {
-        data.episodes.push_back(record_episode(env, frames, rng.next_u64(), epsilon, rng));
+        data.episodes.push_back(record_expert_episode(env, frames, rng.next_u64(), epsilon, rng));
         data.episodes.back().heldout = heldout;
       }
       if (log) {
@@ -230,22 +330,12 @@ RewardProbeResult probe_rewards(const RunConfig& config, const RewardProbeConfig
   auto env = make_task_env(dense);
   FrameEncoder frames(config.frames, config.image_encoder, *env);
   ProbeData data = record_probe_episodes(*env, frames, probe, config.env.seed, log);
-  RewardProbeResult result{config.env.task, config.env.variant};
-  result.record_s = data.record_s;
-  std::vector<const ProbeEpisode*> heldout;
-  for (const auto& e : data.episodes) {
-    (e.heldout ? result.heldout_seeds : result.train_seeds).push_back(e.seed);
-    if (!e.heldout) continue;
-    heldout.push_back(&e);
-    for (uint8_t s : e.success) {
-      if (s) {
-        ++result.heldout_successes;
-        break;
-      }
-    }
-  }
-  Rng noise = probe_rng(config.env.seed, ProbeDraws::kNoise);
-  result.rows.push_back(reference_scores(heldout, config.sac.gamma, noise));
+  RewardProbeResult result = new_result(config, data, frames.goal(*env));
+  result.recorded = fmt::format(
+      "{} training and {} held-out episodes ({} held-out with a success) at epsilon {}; {} head "
+      "updates; recorded in {:.0f} s.",
+      result.train_seeds.size(), result.heldout_seeds.size(), result.heldout_successes,
+      fmt::join(probe.epsilons, ", "), probe.updates, result.record_s);
   fs::create_directories(feedback_dir);
   for (const auto& name : variants) {
     const ProbeVariant& v = find_probe_variant(name);
@@ -255,10 +345,68 @@ RewardProbeResult probe_rewards(const RunConfig& config, const RewardProbeConfig
     result.rows.push_back(probe_variant(config, v, data, probe, *env, frames, log_path));
     if (log) {
       fmt::print(log, "  {}: {} head updates in {:.1f} s, {} held-out episodes scored\n", v.name,
-                 probe.updates, result.rows.back().train_s, heldout.size());
+                 probe.updates, result.rows.back().train_s, result.heldout_seeds.size());
       std::fflush(log);
     }
   }
+  return result;
+}
+
+RewardProbeResult probe_run(const fs::path& run_dir, int count, const fs::path& feedback_log,
+                            std::FILE* log) {
+  if (count < 2) fail("the run probe needs at least two episodes, not {}", count);
+  RunDir run{run_dir};
+  if (!fs::exists(run.config()))
+    fail("'{}' is not a run directory (no config.toml)", run_dir.string());
+  if (!fs::exists(run.latest_checkpoint())) {
+    fail("run '{}' has no checkpoint to take its heads from", run_dir.string());
+  }
+  RunConfig c;
+  configure(c, run.config().string(), {});
+  if (!shaping::find_method(c.train.method).inputs.frames) {
+    fail("run '{}' trains '{}', which has no learned reward to probe", run_dir.string(),
+         c.train.method);
+  }
+  auto start = Clock::now();
+  std::vector<EpisodeTrace> traces = spaced_traces(run.episodes(), count);
+  env::EnvConfig dense = c.env;
+  dense.reward = "dense";  // the probe's measure of task progress
+  auto env = make_task_env(dense);
+  FrameEncoder frames(c.frames, c.image_encoder, *env);
+  ProbeData data{{}, env->obs_dim(), env->action_dim(), frames.dim()};
+  const CsvTable metrics = read_csv(run.metrics());
+  const double last = static_cast<double>(std::max<int64_t>(traces.back().episode, 1));
+  for (const auto& t : traces) {
+    data.episodes.push_back(replay_trace(*env, frames, t, t.episode / last));
+    data.episodes.back().heldout = true;
+    check_replay(metrics, t, data.episodes.back(), run_dir);
+  }
+  data.record_s = seconds_since(start);
+  if (log) {
+    fmt::print(log, "  replayed {} of the run's episodes ({:.0f} s)\n", traces.size(),
+               data.record_s);
+    std::fflush(log);
+  }
+  RewardProbeResult result = new_result(c, data, frames.goal(*env));
+  VariantScores scores{.variant = c.train.method, .what = "the run's method and heads"};
+  ProbePipeline pipeline(c, data, *env, frames, feedback_log);
+  std::vector<const ProbeEpisode*> heldout;
+  std::vector<int64_t> rows;
+  for (const auto& e : data.episodes) {
+    heldout.push_back(&e);
+    for (int64_t r : pipeline.add(e)) rows.push_back(r);
+  }
+  // after the episodes' bookkeeping (stores, success rates), so what scores is the checkpoint's
+  learn::ArchiveReader checkpoint(run.latest_checkpoint().string());
+  pipeline.restore(checkpoint);
+  score_rows(pipeline, heldout, rows, c.sac.gamma, scores);
+  result.rows.push_back(std::move(scores));
+  result.recorded = fmt::format(
+      "{} of the run's training episodes, evenly spaced from episode {} (step {}) to {} (step {}), "
+      "replayed from episodes.jsonl ({} with a success); scored by the heads of its checkpoint at "
+      "step {}, no head update; quality is the episode's place in training (0 first, 1 last).",
+      traces.size(), traces.front().episode, traces.front().step, traces.back().episode,
+      traces.back().step, result.heldout_successes, checkpoint_step(checkpoint));
   return result;
 }
 

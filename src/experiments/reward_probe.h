@@ -46,7 +46,7 @@ const ProbeVariant& find_probe_variant(const std::string& name);
 // One recorded episode, T steps.
 struct ProbeEpisode {
   uint64_t seed = 0;
-  double epsilon = 0;
+  double quality = 0;  // graded episodes: 1 - epsilon; a run's: its place in training, 0..1
   bool heldout = false;
   std::vector<float> obs;            // ((T + 1) x obs_dim), the reset observation first
   std::vector<float> actions;        // (T x action_dim)
@@ -82,6 +82,7 @@ struct VariantScores {
 
 struct RewardProbeResult {
   std::string task, env_variant;
+  std::string recorded;  // one sentence: what the episodes are, how the heads were trained
   std::vector<uint64_t> train_seeds, heldout_seeds;
   int heldout_successes = 0;        // held-out episodes with a success step
   std::vector<VariantScores> rows;  // "reference" (task progress, random noise) first
@@ -96,5 +97,14 @@ RewardProbeResult probe_rewards(const RunConfig& config, const RewardProbeConfig
                                 const std::vector<std::string>& variants,
                                 const std::filesystem::path& feedback_dir,
                                 std::FILE* log = nullptr);
+
+// The probe on a run's own episodes (`lagea probe-run`): `count` of the training episodes in
+// RUN_DIR/episodes.jsonl, evenly spaced over them, replayed from their seeds and actions and
+// scored, all held out, by the run's method with its heads as its last checkpoint holds them (no
+// head update). An episode's quality is its place in the run's training (0 first, 1 last). Throws
+// lagea::Error for a run without a checkpoint or episodes.jsonl, or a method without a learned
+// reward.
+RewardProbeResult probe_run(const std::filesystem::path& run_dir, int count,
+                            const std::filesystem::path& feedback_log, std::FILE* log = nullptr);
 
 }  // namespace lagea::experiments

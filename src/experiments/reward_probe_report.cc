@@ -57,13 +57,8 @@ struct ScoreMeans {
 
 }  // namespace
 
-std::string probe_markdown(const RewardProbeResult& r, const RewardProbeConfig& probe) {
-  std::string out = fmt::format("### {} ({})\n\n", r.task, r.env_variant);
-  out += fmt::format(
-      "{} training and {} held-out episodes ({} held-out with a success) at epsilon {}; {} head "
-      "updates; recorded in {:.0f} s.\n\n",
-      r.train_seeds.size(), r.heldout_seeds.size(), r.heldout_successes,
-      fmt::join(probe.epsilons, ", "), probe.updates, r.record_s);
+std::string probe_markdown(const RewardProbeResult& r) {
+  std::string out = fmt::format("### {} ({})\n\n{}\n\n", r.task, r.env_variant, r.recorded);
   out += kHeader;
   for (const auto& v : r.rows) {
     for (const auto& s : v.signals) out += row(v.variant, s.signal, scores(s));
@@ -129,6 +124,7 @@ nlohmann::json to_json(const RewardProbeResult& r) {
           {"train_seeds", r.train_seeds},
           {"heldout_seeds", r.heldout_seeds},
           {"heldout_successes", r.heldout_successes},
+          {"recorded", r.recorded},
           {"record_s", r.record_s},
           {"rows", rows}};
 }

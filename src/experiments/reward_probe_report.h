@@ -10,7 +10,7 @@
 namespace lagea::experiments {
 
 // "### task (variant)", what was recorded, and one row per (probed variant, signal).
-std::string probe_markdown(const RewardProbeResult& result, const RewardProbeConfig& probe);
+std::string probe_markdown(const RewardProbeResult& result);
 // Per variant and signal: each score's mean over the tasks (tasks where it is defined).
 std::string probe_summary_markdown(const std::vector<RewardProbeResult>& results);
 nlohmann::json to_json(const RewardProbeResult& result);

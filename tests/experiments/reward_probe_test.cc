@@ -22,8 +22,8 @@ namespace fs = std::filesystem;
 RunConfig tiny_config() {
   RunConfig c;
   configure(c, "",
-            {"env.task=reach", "env.variant=fixed", "frames.size=16",
-             "image_encoder.pixels.preprocess.size=8", "text_encoder.hash.dim=192",
+            {"env.task=reach", "env.variant=fixed", "frames.size=32",
+             "image_encoder.pixels.preprocess.size=16", "text_encoder.hash.dim=768",
              "sac.batch_size=32", "shaping.heads.hidden=32", "shaping.heads.out=16",
              "shaping.ranking.store_capacity=2000", "shaping.ranking.sample=32"});
   return c;
@@ -80,6 +80,11 @@ TEST_F(RewardProbe, TaskProgressScoresOneAndNoiseScoresChance) {
   EXPECT_NEAR(noise.auc, 0.5, 0.05);
   EXPECT_LT(std::abs(noise.spearman_quality), 0.6);
   EXPECT_LT(std::abs(noise.gap), 0.05);
+  // on reach the expert's frames end near the goal image, uniform random ones do not (with 16-px
+  // frames and 8-px embeddings the distance ranked them the other way: -0.93)
+  const SignalScore& nearness = signal(result_->rows[0], "goal_image_nearness");
+  EXPECT_GT(nearness.spearman_quality, 0.5);
+  EXPECT_GT(nearness.auc, 0.7);
 }
 
 TEST_F(RewardProbe, EveryProbedMethodReportsItsTerms) {
