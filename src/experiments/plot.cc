@@ -96,7 +96,7 @@ std::string run_label(const fs::path& dir) {
   if (!fs::exists(run.config())) return dir.filename().string();
   RunConfig c;
   configure(c, run.config().string(), {});
-  return fmt::format("{} · {} · seed {}", c.env.task, c.train.method, c.env.seed);
+  return fmt::format("{} · {} · seed {}", c.env.task, method_label(c.train), c.env.seed);
 }
 
 // (step, value) of each row with a value; none if the log has no such column.

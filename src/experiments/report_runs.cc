@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 
 #include "core/error.h"
@@ -104,15 +105,17 @@ void describe(Benchmark& b) {
 
 // A run directory's (task, method, seed) and variant, from its summary.json, or from its
 // config.toml while its first session trains (train writes summary.json as a session ends).
+// The method is named by its label (train.label) where the config sets one.
 std::pair<SweepRun, std::string> identity_of(const fs::path& dir) {
   RunDir run{dir};
+  std::optional<RunConfig> c;
+  if (fs::exists(run.config())) configure(c.emplace(), run.config().string(), {});
   if (!fs::exists(run.summary())) {
-    RunConfig c;
-    configure(c, run.config().string(), {});
-    return {{c.env.task, c.train.method, c.env.seed, dir}, c.env.variant};
+    return {{c->env.task, method_label(c->train), c->env.seed, dir}, c->env.variant};
   }
   auto s = nlohmann::json::parse(read_file(run.summary()));
-  return {{s.value("task", ""), s.value("method", ""), s.value("seed", int64_t{0}), dir},
+  std::string method = c && !c->train.label.empty() ? c->train.label : s.value("method", "");
+  return {{s.value("task", ""), method, s.value("seed", int64_t{0}), dir},
           s.value("variant", "fixed")};
 }
 

@@ -388,7 +388,7 @@ RewardProbeResult probe_run(const fs::path& run_dir, int count, const fs::path& 
     std::fflush(log);
   }
   RewardProbeResult result = new_result(c, data, frames.goal(*env));
-  VariantScores scores{.variant = c.train.method, .what = "the run's method and heads"};
+  VariantScores scores{.variant = method_label(c.train), .what = "the run's method and heads"};
   ProbePipeline pipeline(c, data, *env, frames, feedback_log);
   std::vector<const ProbeEpisode*> heldout;
   std::vector<int64_t> rows;

@@ -24,6 +24,7 @@ namespace lagea::experiments {
 // The run seed is env.seed: the fixed variant's configuration and every stream derive from it.
 struct TrainConfig {
   std::string method = "sac";
+  std::string label;
   int64_t steps = 1'000'000;
   int64_t warmup = 10'000;
   int updates_per_step = 1;
@@ -36,6 +37,10 @@ struct TrainConfig {
   void visit(V& v) {
     v.choice("method", method, shaping::method_names(),
              "reward method (`lagea train --help` describes each); sac = sparse task reward only");
+    v("label", label,
+      "what reports and plots call this run's method, e.g. an experiment arm's name "
+      "(lagea-linear-delta), so that it is not pooled with the method's own runs; empty: the "
+      "method's name");
     v("steps", steps, "env steps in total (paper: 1M)", within(1, 1e10));
     v("warmup", warmup, "uniform random actions before the first update (reference: 10k)",
       at_least(0));
@@ -53,6 +58,11 @@ struct TrainConfig {
       at_least(1));
   }
 };
+
+// The name reports and plots give the run's method: its label, or the method's name.
+inline const std::string& method_label(const TrainConfig& train) {
+  return train.label.empty() ? train.method : train.label;
+}
 
 struct EvalConfig {
   int64_t every = 10'000;

@@ -189,6 +189,26 @@ TEST(Report, ReadsARunInItsFirstSessionFromItsConfig) {
   EXPECT_TRUE(has(md, "Left out until then: door-open.")) << md;
 }
 
+// A run whose config labels its method (an experiment arm's run, trained alone) is reported
+// under its label, not pooled with the method's own runs.
+TEST(Report, NamesARunByItsMethodsLabel) {
+  fs::path root = fixture_runs();
+  write_run(root, "reach", "lagea", 3, {0, 0, 0, 0, 0});
+  RunConfig c;
+  c.env.task = "reach", c.train.method = "lagea", c.env.seed = 3;
+  c.train.label = "lagea-linear-delta";
+  write_file_atomic(RunDir{root / "reach__lagea__3"}.config(), to_toml(c));
+  Benchmark b = load_benchmark({root});
+  EXPECT_EQ(b.methods, (std::vector<std::string>{"lagea", "sac", "lagea-linear-delta"}));
+  int labelled = 0, lagea = 0;
+  for (const auto& r : b.runs) {
+    labelled += r.outcome.run.method == "lagea-linear-delta";
+    lagea += r.outcome.run.method == "lagea";
+  }
+  EXPECT_EQ(labelled, 1);
+  EXPECT_EQ(lagea, 4);
+}
+
 // A sweep reported before any run finished: its tables say so, no statistics or figures.
 TEST(Report, OfASweepWithNoRunFinishedYetHasItsTablesOnly) {
   fs::path out = fresh_dir("lagea_report_unfinished");
