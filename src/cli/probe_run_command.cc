@@ -46,7 +46,6 @@ Command probe_run_command() {
         return [o]() -> nlohmann::json {
           learn::set_torch_threads(o->threads);
           fs::path out = o->out.empty() ? o->run / "probe-run" : o->out;
-          fs::create_directories(out);
           fmt::print("{}: replaying {} training episodes\n", o->run.string(), o->episodes);
           std::fflush(stdout);
           experiments::RewardProbeResult result =

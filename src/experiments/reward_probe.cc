@@ -389,6 +389,7 @@ RewardProbeResult probe_run(const fs::path& run_dir, int count, const fs::path& 
   }
   RewardProbeResult result = new_result(c, data, frames.goal(*env));
   VariantScores scores{.variant = method_label(c.train), .what = "the run's method and heads"};
+  fs::create_directories(feedback_log.parent_path());  // only once the run has been checked
   ProbePipeline pipeline(c, data, *env, frames, feedback_log);
   std::vector<const ProbeEpisode*> heldout;
   std::vector<int64_t> rows;

@@ -101,9 +101,10 @@ RewardProbeResult probe_rewards(const RunConfig& config, const RewardProbeConfig
 // The probe on a run's own episodes (`lagea probe-run`): `count` of the training episodes in
 // RUN_DIR/episodes.jsonl, evenly spaced over them, replayed from their seeds and actions and
 // scored, all held out, by the run's method with its heads as its last checkpoint holds them (no
-// head update). An episode's quality is its place in the run's training (0 first, 1 last). Throws
-// lagea::Error for a run without a checkpoint or episodes.jsonl, or a method without a learned
-// reward.
+// head update). An episode's quality is its place in the run's training (0 first, 1 last).
+// Reflections go to `feedback_log` (its directory made once the run has been checked). Throws
+// lagea::Error, writing nothing, for a run without a checkpoint or episodes.jsonl, a method
+// without a learned reward, or a replay that does not end as the run logged.
 RewardProbeResult probe_run(const std::filesystem::path& run_dir, int count,
                             const std::filesystem::path& feedback_log, std::FILE* log = nullptr);
 

@@ -1,7 +1,7 @@
 // `lagea probe-run` on a tiny real training run: the scored episodes are the run's own (its
 // traces' seeds, evenly spaced), every one held out, scored by the checkpoint's heads the same
-// way twice; a replay that ends otherwise than the run's log, a run without a checkpoint and a
-// method without a learned reward are refused.
+// way twice, and otherwise under another run's checkpoint; a replay that ends otherwise than the
+// run's log, a run without a checkpoint and a method without a learned reward are refused.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -118,7 +118,8 @@ TEST_F(RunProbe, ARunWithoutCheckpointOrLearnedRewardIsRefused) {
   const fs::path run = root_ / "no-checkpoint";
   fs::copy(root_ / "furl", run, fs::copy_options::recursive);
   fs::remove(RunDir{run}.latest_checkpoint());
-  EXPECT_THROW(probe_run(run, 2, root_ / "feedback.jsonl"), Error);
+  EXPECT_THROW(probe_run(run, 2, root_ / "refused" / "feedback.jsonl"), Error);
+  EXPECT_FALSE(fs::exists(root_ / "refused"));  // nothing written
   train_tiny(root_ / "sac", "sac");
   try {
     probe_run(root_ / "sac", 2, root_ / "feedback.jsonl");
