@@ -104,19 +104,24 @@ void describe(Benchmark& b) {
 }
 
 // A run directory's (task, method, seed) and variant, from its summary.json, or from its
-// config.toml while its first session trains (train writes summary.json as a session ends).
-// The method is named by its label (train.label) where the config sets one.
-std::pair<SweepRun, std::string> identity_of(const fs::path& dir) {
+// config.toml while its first session trains (train writes summary.json as a session ends);
+// and what the report calls its method: its label (train.label) where its config sets one.
+struct RunIdentity {
+  SweepRun run;
+  std::string variant, label;
+};
+
+RunIdentity identity_of(const fs::path& dir) {
   RunDir run{dir};
   std::optional<RunConfig> c;
   if (fs::exists(run.config())) configure(c.emplace(), run.config().string(), {});
   if (!fs::exists(run.summary())) {
-    return {{c->env.task, method_label(c->train), c->env.seed, dir}, c->env.variant};
+    return {
+        {c->env.task, c->train.method, c->env.seed, dir}, c->env.variant, method_label(c->train)};
   }
   auto s = nlohmann::json::parse(read_file(run.summary()));
-  std::string method = c && !c->train.label.empty() ? c->train.label : s.value("method", "");
-  return {{s.value("task", ""), method, s.value("seed", int64_t{0}), dir},
-          s.value("variant", "fixed")};
+  SweepRun r{s.value("task", ""), s.value("method", ""), s.value("seed", int64_t{0}), dir};
+  return {r, s.value("variant", "fixed"), c && !c->train.label.empty() ? c->train.label : r.method};
 }
 
 bool is_run_dir(const fs::path& dir) {
@@ -185,9 +190,11 @@ Benchmark load_benchmark(const std::vector<fs::path>& dirs) {
     if (runs.empty())
       fail("report: '{}' holds no run (no summary.json, config.toml or sweep.json)", dir.string());
     for (const auto& run_dir : runs) {
-      auto [run, variant] = identity_of(run_dir);
-      variants.insert(variant);
-      add(read_run(run));
+      RunIdentity id = identity_of(run_dir);
+      variants.insert(id.variant);
+      ReportRun run = read_run(id.run);  // its provenance names the method it trained
+      run.outcome.run.method = id.label;
+      add(run);
     }
   }
   if (b.runs.empty()) {

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <optional>
 
 #include "core/error.h"
@@ -209,34 +210,91 @@ RewardProbeResult new_result(const RunConfig& config, const ProbeData& data,
   return result;
 }
 
-// `count` of the traces in `path`, evenly spaced from the first to the last.
-std::vector<EpisodeTrace> spaced_traces(const fs::path& path, int count) {
-  std::vector<EpisodeTrace> all = read_episode_traces(path);
-  if (all.size() < 2)
-    fail("'{}' holds {} episode(s); the run probe needs two", path.string(), all.size());
+// What metrics.csv logged of each finished episode: (length, return, success at any step).
+struct LoggedEpisode {
+  double length = 0, ret = 0;
+  bool success = false;
+};
+
+std::map<int64_t, LoggedEpisode> logged_episodes(const fs::path& metrics_csv) {
+  const CsvTable t = read_csv(metrics_csv);
+  const int episode = t.column("episode"), length = t.column("length"), ret = t.column("return"),
+            any = t.column("success_any");
+  std::map<int64_t, LoggedEpisode> out;
+  for (const auto& row : t.rows) {
+    out[static_cast<int64_t>(row[episode])] = {row[length], row[ret], row[any] != 0};
+  }
+  return out;
+}
+
+// `count` of the traces in `path` that metrics.csv has logged (a run still training may have
+// written a trace before its row), evenly spaced from the first to the last.
+std::vector<EpisodeTrace> spaced_traces(const fs::path& path,
+                                        const std::map<int64_t, LoggedEpisode>& logged, int count) {
+  std::vector<EpisodeTrace> all;
+  for (auto& t : read_episode_traces(path)) {
+    if (logged.count(t.episode)) all.push_back(std::move(t));
+  }
+  if (all.size() < 2) {
+    fail("'{}' holds {} logged episode(s); the run probe needs two", path.string(), all.size());
+  }
   std::vector<EpisodeTrace> out;
   const int n = std::min<int>(count, static_cast<int>(all.size()));
   for (int i = 0; i < n; ++i) out.push_back(std::move(all[i * (all.size() - 1) / (n - 1)]));
   return out;
 }
 
-// A replayed episode must end as it did in training (metrics.csv's success_any): otherwise the
-// scene, the task or the build differ from the run's, and the probe would score other states.
-void check_replay(const CsvTable& metrics, const EpisodeTrace& trace, const ProbeEpisode& e,
-                  const fs::path& run_dir) {
-  const int episode = metrics.column("episode"), any = metrics.column("success_any");
-  const bool replayed = std::find(e.success.begin(), e.success.end(), 1) != e.success.end();
-  for (const auto& row : metrics.rows) {
-    if (row[episode] != trace.episode) continue;
-    if (replayed == (row[any] != 0)) return;
-    fail(
-        "replaying episode {} of '{}' {} a success, where in training it {}: the scene, task or "
-        "build differ from the run's (where.jsonl names its commit)",
-        trace.episode, run_dir.string(), replayed ? "reaches" : "does not reach",
-        replayed ? "did not" : "did");
+// The trace's actions on `env` (the run's environment, its reward as trained) must give the
+// episode metrics.csv logged: its length, return and success. Otherwise the scene, task or build
+// differ from the run's, and the probe would score other states. (Under a sparse reward an
+// episode without a success returns minus its length whatever it did: the frame check below is
+// the sharper one.)
+void check_outcome(TrainEnv& env, const EpisodeTrace& trace, const LoggedEpisode& logged,
+                   const fs::path& run_dir) {
+  EnvStep s = env.reset(trace.seed);
+  double ret = 0;
+  bool success = false;
+  for (int t = 0; t < trace.length(); ++t) {
+    s = env.step(std::span(trace.actions).subspan(size_t(t) * trace.action_dim, trace.action_dim));
+    ret += s.reward;
+    success = success || s.success;
   }
-  fail("'{}' has no row of episode {}, which episodes.jsonl holds",
-       RunDir{run_dir}.metrics().string(), trace.episode);
+  if (trace.length() == logged.length && success == logged.success &&
+      std::abs(ret - logged.ret) <= 1e-6 * std::max(1.0, std::abs(ret))) {
+    return;
+  }
+  fail(
+      "replaying episode {} of '{}' gives {} steps, return {}, {}; training logged {}, {}, {}: "
+      "the scene, task or build differ from the run's (where.jsonl names its commit)",
+      trace.episode, run_dir.string(), trace.length(), ret, success ? "a success" : "no success",
+      logged.length, logged.ret, logged.success ? "a success" : "no success");
+}
+
+// Where the trace holds the goal-similarity curve of the episode's frames (lagea, raw
+// key-frame space: cos of each frame after an action with the goal image), the replayed frames
+// must give it again: the frames the probe scores are the ones the run trained on.
+void check_frames(const RunConfig& c, const EpisodeTrace& trace, const ProbeEpisode& e,
+                  std::span<const float> goal, const fs::path& run_dir) {
+  const std::vector<float>& logged = trace.key_frames.similarity;
+  if (logged.empty() || c.shaping.key_frames.space != "raw") return;
+  const size_t D = goal.size();
+  double gg = 0;
+  for (float g : goal) gg += double(g) * g;
+  for (int t = 0; t < e.steps() && t < static_cast<int>(logged.size()); ++t) {
+    double xg = 0, xx = 0;
+    for (size_t k = 0; k < D; ++k) {
+      const double x = e.frames[(t + 1) * D + k];
+      xg += x * goal[k], xx += x * x;
+    }
+    const double cos = xg / std::max(std::sqrt(xx * gg), 1e-8);
+    if (std::abs(cos - logged[t]) > 1e-4) {
+      fail(
+          "replaying episode {} of '{}': the frame after step {} is at similarity {:.6f} to the "
+          "goal image, where training logged {:.6f}: the scene, camera or image encoder differ "
+          "from the run's",
+          trace.episode, run_dir.string(), t, cos, logged[t]);
+    }
+  }
 }
 
 }  // namespace
@@ -367,19 +425,24 @@ RewardProbeResult probe_run(const fs::path& run_dir, int count, const fs::path& 
     fail("run '{}' trains '{}', which has no learned reward to probe", run_dir.string(),
          c.train.method);
   }
+  // opened first: a checkpoint that cannot be read is refused before anything is written
+  learn::ArchiveReader checkpoint(run.latest_checkpoint().string());
   auto start = Clock::now();
-  std::vector<EpisodeTrace> traces = spaced_traces(run.episodes(), count);
+  const std::map<int64_t, LoggedEpisode> logged = logged_episodes(run.metrics());
+  std::vector<EpisodeTrace> traces = spaced_traces(run.episodes(), logged, count);
+  auto as_trained = make_task_env(c.env);
   env::EnvConfig dense = c.env;
   dense.reward = "dense";  // the probe's measure of task progress
   auto env = make_task_env(dense);
   FrameEncoder frames(c.frames, c.image_encoder, *env);
+  const std::vector<float> goal = frames.goal(*env);
   ProbeData data{{}, env->obs_dim(), env->action_dim(), frames.dim()};
-  const CsvTable metrics = read_csv(run.metrics());
   const double last = static_cast<double>(std::max<int64_t>(traces.back().episode, 1));
   for (const auto& t : traces) {
+    check_outcome(*as_trained, t, logged.at(t.episode), run_dir);
     data.episodes.push_back(replay_trace(*env, frames, t, t.episode / last));
     data.episodes.back().heldout = true;
-    check_replay(metrics, t, data.episodes.back(), run_dir);
+    check_frames(c, t, data.episodes.back(), goal, run_dir);
   }
   data.record_s = seconds_since(start);
   if (log) {
@@ -387,18 +450,19 @@ RewardProbeResult probe_run(const fs::path& run_dir, int count, const fs::path& 
                data.record_s);
     std::fflush(log);
   }
-  RewardProbeResult result = new_result(c, data, frames.goal(*env));
+  RewardProbeResult result = new_result(c, data, goal);
   VariantScores scores{.variant = method_label(c.train), .what = "the run's method and heads"};
   fs::create_directories(feedback_log.parent_path());  // only once the run has been checked
   ProbePipeline pipeline(c, data, *env, frames, feedback_log);
+  // the checkpoint's heads before the episodes enter (key frames in projected space come from
+  // them), and again after, dropping what their bookkeeping changed (stores, success rates)
+  pipeline.restore(checkpoint);
   std::vector<const ProbeEpisode*> heldout;
   std::vector<int64_t> rows;
   for (const auto& e : data.episodes) {
     heldout.push_back(&e);
     for (int64_t r : pipeline.add(e)) rows.push_back(r);
   }
-  // after the episodes' bookkeeping (stores, success rates), so what scores is the checkpoint's
-  learn::ArchiveReader checkpoint(run.latest_checkpoint().string());
   pipeline.restore(checkpoint);
   score_rows(pipeline, heldout, rows, c.sac.gamma, scores);
   result.rows.push_back(std::move(scores));

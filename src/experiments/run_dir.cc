@@ -80,7 +80,8 @@ std::vector<std::string> split_header(const std::string& line) {
 
 // Whether `header` is `old` with columns appended (a later build's log of an earlier run).
 bool extends(const std::vector<std::string>& header, const std::vector<std::string>& old) {
-  return old.size() < header.size() && std::equal(old.begin(), old.end(), header.begin());
+  return !old.empty() && old.size() < header.size() &&
+         std::equal(old.begin(), old.end(), header.begin());
 }
 
 // Rewrites the log at `path` with `header` and its first `rows` rows, each padded with nan (not

@@ -207,6 +207,8 @@ TEST(Report, NamesARunByItsMethodsLabel) {
   }
   EXPECT_EQ(labelled, 1);
   EXPECT_EQ(lagea, 4);
+  std::string md = read_file(write_report(b, {}, fresh_dir("lagea_report_label")).markdown);
+  EXPECT_TRUE(has(md, "| lagea-linear-delta |")) << md;
 }
 
 // A sweep reported before any run finished: its tables say so, no statistics or figures.

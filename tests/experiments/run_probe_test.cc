@@ -107,10 +107,32 @@ TEST_F(RunProbe, AReplayThatEndsOtherwiseThanTheLogIsRefused) {
   text.replace(cell, 1, "1");
   std::ofstream(metrics, std::ios::binary) << text;
   try {
-    probe_run(run, 2, root_ / "feedback.jsonl");
+    probe_run(run, 2, root_ / "refused" / "feedback.jsonl");
     FAIL() << "scored a replay that differs from the run";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("replaying episode 0"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(root_ / "refused"));  // nothing written
+}
+
+// lagea's traces hold each episode's goal-similarity curve: a replay whose frames differ from
+// the run's (here: another camera in its config) is refused, though its outcome is the same.
+TEST_F(RunProbe, AReplayOfOtherFramesIsRefused) {
+  const fs::path run = root_ / "lagea";
+  train_tiny(run, "lagea");
+  EXPECT_EQ(probe_run(run, 2, root_ / "lagea-probe" / "feedback.jsonl").rows.at(1).variant,
+            "lagea");
+  const fs::path config = RunDir{run}.config();
+  std::string text = read_file(config);
+  const std::string camera = "camera = \"\"";
+  ASSERT_NE(text.find(camera), std::string::npos);
+  text.replace(text.find(camera), camera.size(), "camera = \"topview\"");
+  write_file_atomic(config, text);
+  try {
+    probe_run(run, 2, root_ / "lagea-probe" / "feedback.jsonl");
+    FAIL() << "scored frames of another camera";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("similarity"), std::string::npos) << e.what();
   }
 }
 
