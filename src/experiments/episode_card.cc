@@ -56,9 +56,8 @@ Replay replay(TrainEnv& env, const EpisodeTrace& t, std::vector<int> shown,
   r.width = static_cast<int>(r.shown.size()) * (size + kGap) - kGap;
   r.strip_rgb.assign(static_cast<size_t>(r.width) * size * 3, 255);
   env.reset(t.seed);
-  auto actions = std::span(t.actions);
   for (int step = 0, k = 0; step < t.length(); ++step) {
-    r.success.push_back(env.step(actions.subspan(step * t.action_dim, t.action_dim)).success);
+    r.success.push_back(env.step(t.action(step)).success);
     if (k == static_cast<int>(r.shown.size()) || r.shown[k] != step) continue;
     render::Image frame = env.render(camera, size, size);
     for (int y = 0; y < size; ++y) {

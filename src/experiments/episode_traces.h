@@ -24,6 +24,9 @@ struct EpisodeTrace {
   std::vector<float> actions;  // (length x action_dim)
   shaping::KeyFrames key_frames;
   int length() const { return action_dim ? static_cast<int>(actions.size()) / action_dim : 0; }
+  std::span<const float> action(int t) const {
+    return std::span(actions).subspan(static_cast<size_t>(t) * action_dim, action_dim);
+  }
 };
 
 class EpisodeTraces {

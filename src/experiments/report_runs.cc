@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <set>
 
 #include "core/error.h"
@@ -58,6 +57,7 @@ RunProvenance read_provenance(const RunDir& dir) {
   p.vlm_model = c.feedback.model;
   p.image_encoder = c.image_encoder.spec;
   p.text_encoder = c.text_encoder.spec;
+  p.label = c.train.label;
   p.has_config = true;
   return p;
 }
@@ -104,24 +104,17 @@ void describe(Benchmark& b) {
 }
 
 // A run directory's (task, method, seed) and variant, from its summary.json, or from its
-// config.toml while its first session trains (train writes summary.json as a session ends);
-// and what the report calls its method: its label (train.label) where its config sets one.
-struct RunIdentity {
-  SweepRun run;
-  std::string variant, label;
-};
-
-RunIdentity identity_of(const fs::path& dir) {
+// config.toml while its first session trains (train writes summary.json as a session ends).
+std::pair<SweepRun, std::string> identity_of(const fs::path& dir) {
   RunDir run{dir};
-  std::optional<RunConfig> c;
-  if (fs::exists(run.config())) configure(c.emplace(), run.config().string(), {});
   if (!fs::exists(run.summary())) {
-    return {
-        {c->env.task, c->train.method, c->env.seed, dir}, c->env.variant, method_label(c->train)};
+    RunConfig c;
+    configure(c, run.config().string(), {});
+    return {{c.env.task, c.train.method, c.env.seed, dir}, c.env.variant};
   }
   auto s = nlohmann::json::parse(read_file(run.summary()));
-  SweepRun r{s.value("task", ""), s.value("method", ""), s.value("seed", int64_t{0}), dir};
-  return {r, s.value("variant", "fixed"), c && !c->train.label.empty() ? c->train.label : r.method};
+  return {{s.value("task", ""), s.value("method", ""), s.value("seed", int64_t{0}), dir},
+          s.value("variant", "fixed")};
 }
 
 bool is_run_dir(const fs::path& dir) {
@@ -190,10 +183,10 @@ Benchmark load_benchmark(const std::vector<fs::path>& dirs) {
     if (runs.empty())
       fail("report: '{}' holds no run (no summary.json, config.toml or sweep.json)", dir.string());
     for (const auto& run_dir : runs) {
-      RunIdentity id = identity_of(run_dir);
-      variants.insert(id.variant);
-      ReportRun run = read_run(id.run);  // its provenance names the method it trained
-      run.outcome.run.method = id.label;
+      auto [identity, variant] = identity_of(run_dir);
+      variants.insert(variant);
+      ReportRun run = read_run(identity);  // its provenance names the method it trained
+      if (!run.provenance.label.empty()) run.outcome.run.method = run.provenance.label;
       add(run);
     }
   }

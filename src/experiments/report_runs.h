@@ -16,6 +16,7 @@ namespace lagea::experiments {
 // What produced a run's numbers.
 struct RunProvenance {
   std::string method;         // the method of the table it ran (a report may label it otherwise)
+  std::string label;          // train.label: what a run directory's report calls its method
   std::string feedback;       // "builtin", "openai:URL", "replay:FILE" (config feedback.vlm)
   std::string vlm_model;      // feedback.model (what an openai: server is asked for)
   std::string image_encoder;  // image_encoder.spec

@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/nearest.h"
 #include "core/rng_streams.h"
+#include "encoders/embeddings.h"
 #include "experiments/episode_traces.h"
 #include "experiments/probe_pipeline.h"
 #include "experiments/run_dir.h"
@@ -85,8 +86,7 @@ ProbeEpisode replay_trace(TrainEnv& env, FrameEncoder& frames, const EpisodeTrac
                           double quality) {
   return record_episode(env, frames, trace.seed, quality, [&](int t, std::vector<float>& action) {
     if (t >= trace.length()) return false;
-    auto from = trace.actions.begin() + int64_t(t) * trace.action_dim;
-    action.assign(from, from + trace.action_dim);
+    action.assign(trace.action(t).begin(), trace.action(t).end());
     return true;
   });
 }
@@ -104,11 +104,11 @@ std::vector<ScoredEpisode> scored(const std::vector<const ProbeEpisode*>& episod
 // -||e - g||: how near the frame after each step is to the goal image `goal` in the image
 // encoder's space (what FuRL's ranking orders frames by before the first success).
 std::vector<double> goal_nearness(const ProbeEpisode& e, std::span<const float> goal) {
-  const size_t D = goal.size();
   std::vector<double> out;
   for (int t = 0; t < e.steps(); ++t) {
+    std::span<const float> x = e.frame_after(t, goal.size());
     double sq = 0;
-    for (size_t k = 0; k < D; ++k) sq += std::pow(e.frames[(t + 1) * D + k] - goal[k], 2);
+    for (size_t k = 0; k < goal.size(); ++k) sq += std::pow(x[k] - goal[k], 2);
     out.push_back(-std::sqrt(sq));
   }
   return out;
@@ -255,7 +255,7 @@ void check_outcome(TrainEnv& env, const EpisodeTrace& trace, const LoggedEpisode
   double ret = 0;
   bool success = false;
   for (int t = 0; t < trace.length(); ++t) {
-    s = env.step(std::span(trace.actions).subspan(size_t(t) * trace.action_dim, trace.action_dim));
+    s = env.step(trace.action(t));
     ret += s.reward;
     success = success || s.success;
   }
@@ -277,16 +277,8 @@ void check_frames(const RunConfig& c, const EpisodeTrace& trace, const ProbeEpis
                   std::span<const float> goal, const fs::path& run_dir) {
   const std::vector<float>& logged = trace.key_frames.similarity;
   if (logged.empty() || c.shaping.key_frames.space != "raw") return;
-  const size_t D = goal.size();
-  double gg = 0;
-  for (float g : goal) gg += double(g) * g;
   for (int t = 0; t < e.steps() && t < static_cast<int>(logged.size()); ++t) {
-    double xg = 0, xx = 0;
-    for (size_t k = 0; k < D; ++k) {
-      const double x = e.frames[(t + 1) * D + k];
-      xg += x * goal[k], xx += x * x;
-    }
-    const double cos = xg / std::max(std::sqrt(xx * gg), 1e-8);
+    const double cos = encoders::cosine(e.frame_after(t, goal.size()), goal);
     if (std::abs(cos - logged[t]) > 1e-4) {
       fail(
           "replaying episode {} of '{}': the frame after step {} is at similarity {:.6f} to the "

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -57,6 +58,10 @@ struct ProbeEpisode {
                                      // 10 x the task's progress in [0, 1])
   std::vector<env::StepInfo> infos;  // (T) privileged state, for the reflections
   int steps() const { return static_cast<int>(success.size()); }
+  // The frame after step t's action, `dim` wide.
+  std::span<const float> frame_after(int t, size_t dim) const {
+    return std::span(frames).subspan((t + 1) * dim, dim);
+  }
 };
 
 struct ProbeData {
