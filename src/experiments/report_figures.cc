@@ -130,20 +130,22 @@ void draw_learning_curves(const std::vector<std::string>& tasks,
       size_t m = std::find(methods.begin(), methods.end(), c.method) - methods.begin();
       std::string name = fmt::format("c{}_{}", t, m);
       script += band_block(name, c.step, c.success, 1e-3);
-      items.push_back(band_and_line(name, m, fmt::format("{} ({} seeds)", c.method, c.seeds),
-                                    "linespoints pt 7 ps 0.5"));  // a point per evaluation
+      items.push_back(band_and_line(
+          name, m, fmt::format("{} ({} seed{})", c.method, c.seeds, c.seeds == 1 ? "" : "s"),
+          "linespoints pt 7 ps 0.5"));  // a point per evaluation
     }
     panels += fmt::format("set title {}\n", gnuplot_quote(tasks[t]));
     panels += items.empty() ? "set label 1 'no evaluations' at graph 0.4, graph 0.5\nplot NaN "
                               "notitle\nunset label 1\n"
                             : fmt::format("plot {}\n", fmt::join(items, ", "));
   }
-  // x from 0: training starts there, and a single evaluation would give a degenerate range
+  // x from 0: training starts there, and a single evaluation would give a degenerate range; the
+  // key below the panels: success curves flicker over a panel's whole height, hiding a key inside
   script += fmt::format(
       "set multiplot layout {},{} title '{} eval success: mean over seeds, 95 % "
       "bootstrap CI band'\nset yrange [-0.02:1.02]\nset xrange [0:*]\nset xlabel 'env steps "
       "(thousands)'\n"
-      "set ylabel 'success rate'\nset key top left\n",
+      "set ylabel 'success rate'\nset key below horizontal\n",
       rows, columns_n, protocol);
   run_gnuplot(script + panels + "unset multiplot\n");
 }
