@@ -18,6 +18,13 @@ std::string duration(double seconds) {
   return fmt::format("{}m{:02}s", s / 60, s % 60);
 }
 
+// "- steps/s  ETA -" while there is no rate (the warm-up's last step starts it over): a printed 0
+// would read as a stalled run.
+std::string rate_and_eta(double steps_per_s, double eta_s, const char* gap) {
+  if (steps_per_s <= 0) return fmt::format("- steps/s{}ETA -", gap);
+  return fmt::format("{:.0f} steps/s{}ETA {}", steps_per_s, gap, duration(eta_s));
+}
+
 }  // namespace
 
 Progress::Progress(std::FILE* out, int64_t total, int64_t warmup, Clock clock)
@@ -65,14 +72,12 @@ void Progress::feedback(int64_t delivered, int64_t repaired, int64_t failed, int
 }
 
 void Progress::draw() {
-  double sps = steps_per_s();
   double rate = recent_.empty() ? 0.0
                                 : std::accumulate(recent_.begin(), recent_.end(), 0.0) /
                                       static_cast<double>(recent_.size());
   std::string eval = last_eval_ < 0 ? "-" : fmt::format("{:.2f}", last_eval_);
-  fmt::print(out_,
-             "\rstep {}/{} | {:.0f} steps/s | ETA {} | eval success {} | episode success {:.2f}{} ",
-             step_, total_, sps, sps > 0 ? duration(eta_s()) : "-", eval, rate, feedback_);
+  fmt::print(out_, "\rstep {}/{} | {} | eval success {} | episode success {:.2f}{} ", step_, total_,
+             rate_and_eta(steps_per_s(), eta_s(), " | "), eval, rate, feedback_);
   std::fflush(out_);
 }
 
@@ -80,13 +85,11 @@ void Progress::eval(int64_t step, const EvalResult& r) {
   update(step);  // the trainer evaluates before its own update() of this step
   last_eval_ = r.success_final;
   if (!out_ || tty_) return;
-  double sps = steps_per_s();
   fmt::print(
       out_,
-      "step {}/{}  eval success {:.2f} (any step {:.2f}) return {:.1f} progress {:.2f}  {:.0f} "
-      "steps/s  ETA {}{}\n",
-      step, total_, r.success_final, r.success_any, r.mean_return, r.progress_mean, sps,
-      sps > 0 ? duration(eta_s()) : "-", feedback_);
+      "step {}/{}  eval success {:.2f} (any step {:.2f}) return {:.1f} progress {:.2f}  {}{}\n",
+      step, total_, r.success_final, r.success_any, r.mean_return, r.progress_mean,
+      rate_and_eta(steps_per_s(), eta_s(), "  "), feedback_);
   std::fflush(out_);
 }
 

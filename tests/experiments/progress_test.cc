@@ -33,6 +33,32 @@ TEST(Progress, EtaFollowsTheRecentRateNotTheWarmUp) {
   EXPECT_NEAR(p.eta_s(), 78'000 / 100.0, 20);  // ~13 min left, not the ~1 min of the mean rate
 }
 
+// The evaluation lines a log file gets: no rate at the warm-up's last step is printed as "-",
+// not as "0 steps/s" (which reads as a stalled run); then the update phase's rate and ETA.
+TEST(Progress, EvalLinesShowNoRateAsADash) {
+  std::FILE* log = std::tmpfile();
+  ASSERT_NE(log, nullptr);
+  auto now = std::chrono::steady_clock::time_point{};
+  Progress p(log, 30'000, 10'000, [&now] { return now; });
+  for (int64_t step = 1; step < 10'000; ++step) {
+    now += milliseconds(1);
+    p.update(step);
+  }
+  p.eval(10'000, EvalResult{});
+  for (int64_t step = 10'001; step < 20'000; ++step) {
+    now += milliseconds(10);
+    p.update(step);
+  }
+  p.eval(20'000, EvalResult{});
+  std::rewind(log);
+  char line[256];
+  std::string first = std::fgets(line, sizeof line, log);
+  std::string second = std::fgets(line, sizeof line, log);
+  std::fclose(log);
+  EXPECT_NE(first.find("  - steps/s  ETA -"), std::string::npos) << first;
+  EXPECT_NE(second.find("  100 steps/s  ETA 1m39s"), std::string::npos) << second;
+}
+
 TEST(Progress, NoRateBeforeTheFirstStep) {
   Progress p(nullptr, 10);
   EXPECT_EQ(p.steps_per_s(), 0);
