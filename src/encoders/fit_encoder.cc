@@ -10,6 +10,7 @@
 
 #include "core/build_info.h"
 #include "core/config.h"
+#include "core/duration_text.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "core/rng.h"
@@ -305,11 +306,6 @@ std::vector<TaskEpisodes> record_tasks(const ProbeConfig& base, int64_t seed, in
   return out;
 }
 
-std::string duration(double s) {
-  return s < 60 ? fmt::format("{:.0f}s", s)
-                : fmt::format("{:.0f}m{:02.0f}s", std::floor(s / 60), std::fmod(s, 60));
-}
-
 std::vector<FitLossPoint> train(Fitter& fitter, const FitConfig& c, std::FILE* log) {
   std::vector<FitLossPoint> curve;
   FitLossPoint sum;
@@ -330,8 +326,8 @@ std::vector<FitLossPoint> train(Fitter& fitter, const FitConfig& c, std::FILE* l
                "fit-encoder: update {}/{}  loss {:.4f} (image {:.4f}, language {:.4f}, alignment "
                "{:.4f})  {} elapsed, ~{} left\n",
                step, c.steps, curve.back().total, curve.back().image, curve.back().language,
-               curve.back().alignment, duration(elapsed),
-               duration(elapsed / step * (c.steps - step)));
+               curve.back().alignment, duration_text(elapsed),
+               duration_text(elapsed / step * (c.steps - step)));
     std::fflush(log);
     sum = {};
     since = 0;

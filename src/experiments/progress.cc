@@ -3,8 +3,9 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <numeric>
+
+#include "core/duration_text.h"
 
 namespace lagea::experiments {
 namespace {
@@ -12,17 +13,11 @@ namespace {
 constexpr size_t kRecentEpisodes = 20;
 constexpr std::chrono::seconds kRateWindow{60}, kSampleEvery{1};
 
-std::string duration(double seconds) {
-  auto s = static_cast<int64_t>(std::max(seconds, 0.0));
-  if (s >= 3600) return fmt::format("{}h{:02}m", s / 3600, s / 60 % 60);
-  return fmt::format("{}m{:02}s", s / 60, s % 60);
-}
-
 // "- steps/s  ETA -" while there is no rate (the warm-up's last step starts it over): a printed 0
 // would read as a stalled run.
 std::string rate_and_eta(double steps_per_s, double eta_s, const char* gap) {
   if (steps_per_s <= 0) return fmt::format("- steps/s{}ETA -", gap);
-  return fmt::format("{:.0f} steps/s{}ETA {}", steps_per_s, gap, duration(eta_s));
+  return fmt::format("{:.0f} steps/s{}ETA {}", steps_per_s, gap, duration_text(eta_s));
 }
 
 }  // namespace
