@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 namespace lagea::experiments {
 namespace {
 
@@ -51,12 +54,13 @@ TEST(Progress, EvalLinesShowNoRateAsADash) {
   }
   p.eval(20'000, EvalResult{});
   std::rewind(log);
+  std::vector<std::string> lines;
   char line[256];
-  std::string first = std::fgets(line, sizeof line, log);
-  std::string second = std::fgets(line, sizeof line, log);
+  while (std::fgets(line, sizeof line, log) != nullptr) lines.emplace_back(line);
   std::fclose(log);
-  EXPECT_NE(first.find("  - steps/s  ETA -"), std::string::npos) << first;
-  EXPECT_NE(second.find("  100 steps/s  ETA 1m39s"), std::string::npos) << second;
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_NE(lines[0].find("  - steps/s  ETA -"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[1].find("  100 steps/s  ETA 1m39s"), std::string::npos) << lines[1];
 }
 
 TEST(Progress, NoRateBeforeTheFirstStep) {
