@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -22,20 +23,17 @@ size_t runs_in(const TaskScores& scores) {
 
 // A method's evaluations on a task: step -> success of each seed evaluated there.
 std::map<double, std::vector<double>> evaluations(const Benchmark& b, const std::string& task,
-                                                  const std::string& method, Protocol p,
-                                                  int& seeds) {
+                                                  const std::string& method, Protocol p) {
   std::map<double, std::vector<double>> at;
-  seeds = 0;
   for (const auto& r : b.runs) {
-    if (r.outcome.run.task != task || r.outcome.run.method != method || r.evals.step.empty()) {
-      continue;
-    }
+    if (r.outcome.run.task != task || r.outcome.run.method != method) continue;
     const auto& success = p == Protocol::final_step ? r.evals.success : r.evals.success_any;
     for (size_t i = 0; i < r.evals.step.size(); ++i) at[r.evals.step[i]].push_back(success[i]);
-    ++seeds;
   }
   return at;
 }
+
+std::string seed_word(int n) { return n == 1 ? "seed" : "seeds"; }
 
 }  // namespace
 
@@ -128,15 +126,37 @@ std::vector<LearningCurve> learning_curves(const Benchmark& b, Protocol p,
   std::vector<LearningCurve> out;
   for (const auto& task : b.tasks) {
     for (const auto& m : b.methods) {
-      LearningCurve c{task, m, {}, {}, 0};
-      for (const auto& [step, values] : evaluations(b, task, m, p, c.seeds)) {
+      LearningCurve c{task, m, {}, {}, {}};
+      for (const auto& [step, values] : evaluations(b, task, m, p)) {
         c.step.push_back(step);
         c.success.push_back(stratified_bootstrap({values}, mean, o, rng));
+        c.seeds.push_back(static_cast<int>(values.size()));
       }
       if (!c.step.empty()) out.push_back(std::move(c));
     }
   }
   return out;
+}
+
+std::string seeds_text(const LearningCurve& c) {
+  if (c.seeds.empty()) return "no seeds";
+  // runs of equal counts: (count, last step with it)
+  std::vector<std::pair<int, double>> spans;
+  for (size_t i = 0; i < c.seeds.size(); ++i) {
+    if (spans.empty() || spans.back().first != c.seeds[i]) spans.emplace_back(c.seeds[i], 0);
+    spans.back().second = c.step[i];
+  }
+  if (spans.size() == 1) return fmt::format("{} {}", spans[0].first, seed_word(spans[0].first));
+  if (spans.size() > 3) {
+    auto [lo, hi] = std::minmax_element(c.seeds.begin(), c.seeds.end());
+    return fmt::format("{}–{} seeds", *lo, *hi);
+  }
+  std::string text = fmt::format("{} {} to {:g}k", spans[0].first, seed_word(spans[0].first),
+                                 spans[0].second / 1e3);
+  for (size_t i = 1; i + 1 < spans.size(); ++i) {
+    text += fmt::format(", {} to {:g}k", spans[i].first, spans[i].second / 1e3);
+  }
+  return text + fmt::format(", then {}", spans.back().first);
 }
 
 }  // namespace lagea::experiments

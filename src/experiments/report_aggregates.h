@@ -47,9 +47,13 @@ struct LearningCurve {
   std::string task, method;
   std::vector<double> step;
   std::vector<Interval> success;
-  int seeds = 0;
+  std::vector<int> seeds;  // how many seeds were evaluated at each step
 };
 std::vector<LearningCurve> learning_curves(const Benchmark& b, Protocol p,
                                            const BootstrapOptions& o, Rng& rng);
+
+// How many seeds a curve averages, where that changes as runs stop early: "2 seeds",
+// "2 seeds to 140k, then 1"; "1–3 seeds" when it changes more than twice.
+std::string seeds_text(const LearningCurve& c);
 
 }  // namespace lagea::experiments

@@ -130,9 +130,8 @@ void draw_learning_curves(const std::vector<std::string>& tasks,
       size_t m = std::find(methods.begin(), methods.end(), c.method) - methods.begin();
       std::string name = fmt::format("c{}_{}", t, m);
       script += band_block(name, c.step, c.success, 1e-3);
-      items.push_back(band_and_line(
-          name, m, fmt::format("{} ({} seed{})", c.method, c.seeds, c.seeds == 1 ? "" : "s"),
-          "linespoints pt 7 ps 0.5"));  // a point per evaluation
+      items.push_back(band_and_line(name, m, fmt::format("{} ({})", c.method, seeds_text(c)),
+                                    "linespoints pt 7 ps 0.5"));  // a point per evaluation
     }
     panels += fmt::format("set title {}\n", gnuplot_quote(tasks[t]));
     panels += items.empty() ? "set label 1 'no evaluations' at graph 0.4, graph 0.5\nplot NaN "

@@ -63,6 +63,24 @@ TEST(Progress, EvalLinesShowNoRateAsADash) {
   EXPECT_NE(lines[1].find("  100 steps/s  ETA 1m39s"), std::string::npos) << lines[1];
 }
 
+// A slow run (a step every 4 s, as behind a hung synchronous server) shows its rate, not "0".
+TEST(Progress, SlowRatesKeepTheirDigits) {
+  std::FILE* log = std::tmpfile();
+  ASSERT_NE(log, nullptr);
+  auto now = std::chrono::steady_clock::time_point{};
+  Progress p(log, 1'010, 0, [&now] { return now; });
+  for (int64_t step = 1; step <= 100; ++step) {
+    now += milliseconds(4'000);
+    p.update(step);
+  }
+  p.eval(100, EvalResult{});
+  std::rewind(log);
+  char line[256];
+  ASSERT_NE(std::fgets(line, sizeof line, log), nullptr);
+  std::fclose(log);
+  EXPECT_NE(std::string(line).find("  0.25 steps/s  ETA 1h00m"), std::string::npos) << line;
+}
+
 TEST(Progress, NoRateBeforeTheFirstStep) {
   Progress p(nullptr, 10);
   EXPECT_EQ(p.steps_per_s(), 0);

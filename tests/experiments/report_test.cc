@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "core/files.h"
+#include "experiments/report_aggregates.h"
 #include "experiments/run_config.h"
 #include "experiments/run_dir.h"
 #include "experiments/sweep_plan_file.h"
@@ -187,6 +189,30 @@ TEST(Report, ReadsARunInItsFirstSessionFromItsConfig) {
                   "finished: lagea on door-open seed 3 at 300 steps."))
       << md;
   EXPECT_TRUE(has(md, "Left out until then: door-open.")) << md;
+}
+
+// A curve's key says how many seeds it averages where a run has stopped early (a mean over one
+// seed beside one over two); a curve whose count changes often gives the range.
+TEST(Report, ACurveSaysHowManySeedsItAveragesAtEachStep) {
+  fs::path root = fixture_runs();
+  write_run(root, "door-open", "lagea", 1, {0, 0, 1, 1, 1});
+  write_run(root, "door-open", "lagea", 2, {0, 1, 1});
+  Benchmark b = load_benchmark({root});
+  Rng rng(1);
+  std::map<std::string, std::string> text;
+  for (const auto& c : learning_curves(b, Protocol::final_step, {.reps = 10}, rng)) {
+    text[c.task + " " + c.method] = seeds_text(c);
+    if (c.task == "door-open") EXPECT_EQ(c.seeds, (std::vector<int>{2, 2, 2, 1, 1}));
+  }
+  EXPECT_EQ(text["door-open lagea"], "2 seeds to 0.3k, then 1");
+  EXPECT_EQ(text["reach lagea"], "2 seeds");
+
+  LearningCurve c{"reach", "sac", {1e5, 2e5, 3e5, 4e5}, {}, {3, 2, 2, 1}};
+  EXPECT_EQ(seeds_text(c), "3 seeds to 100k, 2 to 300k, then 1");
+  c.seeds = {1, 1, 1, 1};
+  EXPECT_EQ(seeds_text(c), "1 seed");
+  c.seeds = {2, 1, 2, 1};
+  EXPECT_EQ(seeds_text(c), "1–2 seeds");
 }
 
 // A run whose config labels its method (an experiment arm's run, trained alone) is reported
