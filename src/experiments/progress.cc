@@ -14,7 +14,7 @@ constexpr size_t kRecentEpisodes = 20;
 constexpr std::chrono::seconds kRateWindow{60}, kSampleEvery{1};
 
 // "- steps/s  ETA -" while there is no rate (the warm-up's last step starts it over): a printed 0
-// would read as a stalled run, so a slow rate keeps two significant digits too ("0.25").
+// would read as a stalled run, and so would a slow rate rounded to 0: it keeps decimals ("0.25").
 std::string rate_and_eta(double steps_per_s, double eta_s, const char* gap) {
   if (steps_per_s <= 0) return fmt::format("- steps/s{}ETA -", gap);
   int decimals = steps_per_s < 1 ? 2 : steps_per_s < 10 ? 1 : 0;
