@@ -18,7 +18,10 @@ lagea=${LAGEA:-./build/lagea}
 read -r -a methods <<<"${METHODS:-sac furl lagea}"
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-echo "== $task, $steps steps (1000 warm-up), $(date -u +%F), $(nproc) cores; load before: $(cut -d' ' -f1 /proc/loadavg)"
+# the host's family and model: cloud hosts named alike ("AMD EPYC") differ 2x in speed
+cpu=$(awk -F': ' '/^model name/ {m = $2} /^cpu family/ {f = $2} /^model\t/ {n = $2} /^$/ {exit}
+  END {printf "%s (family %s, model %s)", m, f, n}' /proc/cpuinfo)
+echo "== $task, $steps steps (1000 warm-up), $(date -u +%F), $cpu, $(nproc) cores; load before: $(cut -d' ' -f1 /proc/loadavg)"
 gemm=BM_Linear
 [[ " ${extra[*]} " == *"sac.bf16_gemm=true"* ]] && gemm=BM_LinearBf16
 ./build/bench/gemm_bench --benchmark_format=json --benchmark_filter="$gemm/256" >"$out/gemm.json"
