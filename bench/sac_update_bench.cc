@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "core/allocator.h"
+#include "core/host.h"
 #include "core/rng.h"
 #include "learn/replay_buffer.h"
 #include "learn/sac.h"
@@ -219,8 +220,8 @@ int main(int argc, char** argv) {
   const char* kernels = std::getenv("OPENBLAS_CORETYPE");
   fmt::print(
       "SAC update, batch 256, 256-256 MLPs: {} alternating blocks of {} updates per side, "
-      "ms/update (OPENBLAS_CORETYPE={})\n",
-      blocks, kBlock, kernels ? kernels : "unset: detected");
+      "ms/update (OPENBLAS_CORETYPE={})\non {}\n",
+      blocks, kBlock, kernels ? kernels : "unset: detected", lagea::cpu_description());
   fmt::print("{:>35} {:>27} {:>17}\n", "libtorch (ours)", "python3-torch", "ratio");
   fmt::print("{:>15} {:>9} {:>9} {:>7} {:>9} {:>9} {:>8} {:>8}\n", "threads", "median", "best",
              "threads", "median", "best", "median", "best");

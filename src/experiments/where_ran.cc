@@ -2,7 +2,6 @@
 
 #include <fmt/chrono.h>
 #include <fmt/format.h>
-#include <sched.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -12,6 +11,7 @@
 
 #include "core/build_info.h"
 #include "core/error.h"
+#include "core/host.h"
 
 namespace lagea::experiments {
 
@@ -24,23 +24,6 @@ std::string host_name() {
 }
 
 }  // namespace
-
-std::string cpu_description() {
-  // The family and model tell apart hosts whose model name is the same ("AMD EPYC" on cloud
-  // VMs), whose speeds differ by 2x: sittings on different hosts do not compare.
-  std::ifstream in("/proc/cpuinfo");
-  std::string model = "unknown CPU", family, model_number;
-  auto value = [](const std::string& line) { return line.substr(line.find(':') + 2); };
-  for (std::string line; std::getline(in, line) && !line.empty();) {
-    if (line.starts_with("model name")) model = value(line);
-    if (line.starts_with("cpu family")) family = value(line);
-    if (line.starts_with("model\t")) model_number = value(line);
-  }
-  if (!family.empty()) model += fmt::format(" (family {}, model {})", family, model_number);
-  cpu_set_t allowed;
-  int cores = sched_getaffinity(0, sizeof(allowed), &allowed) == 0 ? CPU_COUNT(&allowed) : 0;
-  return fmt::format("{}, {} cores", model, cores);
-}
 
 std::string where_ran_line(int64_t from_step) {
   nlohmann::json j = {

@@ -11,10 +11,6 @@
 
 namespace lagea::experiments {
 
-// The CPU this process runs on: /proc/cpuinfo's model name and the cores its affinity allows
-// (a Slurm allocation's, under Slurm).
-std::string cpu_description();
-
 // The line for this process: UTC time, host, CPU, build commit, the step it starts from, and the
 // SLURM_JOB_ID, SLURM_ARRAY_JOB_ID, SLURM_ARRAY_TASK_ID and SLURM_RESTART_COUNT it was given (when
 // set).

@@ -7,8 +7,6 @@
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
-#include <fstream>
-#include <string>
 #include <thread>
 
 #include "core/files.h"
@@ -208,16 +206,6 @@ TEST(Slurm, WhereRanNamesTheHostCpuBuildAndTheSlurmIds) {
   EXPECT_EQ(j["from_step"], 300);
   EXPECT_FALSE(j["host"].get<std::string>().empty());
   EXPECT_NE(j["cpu"].get<std::string>().find(" cores"), std::string::npos) << j;
-  // hosts that share a model name ("AMD EPYC") differ in family and model
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  for (std::string line; std::getline(cpuinfo, line) && !line.empty();) {
-    if (line.starts_with("cpu family")) {
-      std::string family = line.substr(line.find(':') + 2);
-      EXPECT_NE(j["cpu"].get<std::string>().find("(family " + family + ", model "),
-                std::string::npos)
-          << j;
-    }
-  }
   EXPECT_EQ(j["commit"], "unknown");  // only the lagea binary links the generated commit
   EXPECT_FALSE(j.contains("SLURM_JOB_ID") && std::getenv("SLURM_JOB_ID") == nullptr);
 }
