@@ -18,7 +18,7 @@ lagea=${LAGEA:-./build/lagea}
 read -r -a methods <<<"${METHODS:-sac furl lagea}"
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-# the host's family and model: cloud hosts named alike ("AMD EPYC") differ 2x in speed
+# the host's family and model: cloud hosts share model names ("AMD EPYC"), not speeds
 cpu=$(awk -F': ' '/^model name/ {m = $2} /^cpu family/ {f = $2} /^model\t/ {n = $2} /^$/ {exit}
   END {printf "%s (family %s, model %s)", m, f, n}' /proc/cpuinfo)
 echo "== $task, $steps steps (1000 warm-up), $(date -u +%F), $cpu, $(nproc) cores; load before: $(cut -d' ' -f1 /proc/loadavg)"

@@ -7,7 +7,8 @@ namespace lagea {
 
 // The CPU this process runs on: /proc/cpuinfo's model name, family and model, and the cores its
 // affinity allows (a Slurm allocation's, under Slurm), e.g. "AMD EPYC (family 26, model 2), 2
-// cores". Cloud hosts named alike differ 2x in speed: numbers of different hosts do not compare.
+// cores". Cloud hosts share model names ("AMD EPYC"), not speeds: numbers of different hosts do
+// not compare.
 std::string cpu_description();
 
 }  // namespace lagea
