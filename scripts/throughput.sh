@@ -18,10 +18,7 @@ lagea=${LAGEA:-./build/lagea}
 read -r -a methods <<<"${METHODS:-sac furl lagea}"
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-# the host's family and model: cloud hosts share model names ("AMD EPYC"), not speeds
-cpu=$(awk -F': ' '/^model name/ {m = $2} /^cpu family/ {f = $2} /^model\t/ {n = $2} /^$/ {exit}
-  END {printf "%s (family %s, model %s)", m, f, n}' /proc/cpuinfo)
-echo "== $task, $steps steps (1000 warm-up), $(date -u +%F), $cpu, $(nproc) cores; load before: $(cut -d' ' -f1 /proc/loadavg)"
+echo "== $task, $steps steps (1000 warm-up), $(date -u +%F); load before: $(cut -d' ' -f1 /proc/loadavg)"
 gemm=BM_Linear
 [[ " ${extra[*]} " == *"sac.bf16_gemm=true"* ]] && gemm=BM_LinearBf16
 ./build/bench/gemm_bench --benchmark_format=json --benchmark_filter="$gemm/256" >"$out/gemm.json"
@@ -46,6 +43,8 @@ for m in methods:
     floor_ms = macs / (gmacs * 1e9) * 1000 / cores
     table[m] = {"sps": mean("sps"), "episodes": len(rows), "macs": macs, "floor": floor_ms,
                 **{c[5:-3]: mean(c) for c in cols}}
+# the host as the runs recorded it (family and model: cloud hosts share model names, not speeds)
+print("host:", json.loads(open(f"{out}/{methods[0]}/where.jsonl").readline())["cpu"])
 print(f"GEMM rate ({gemm}: learn::mlp, one 256x256x256 layer, 1 thread): {gmacs:.1f} GMAC/s")
 print(f"{'':24s}" + "".join(f"{m:>10s}" for m in methods))
 def line(name, key, fmt="{:10.2f}"):
