@@ -3,16 +3,20 @@
 #include <fmt/format.h>
 #include <sched.h>
 
+#include <algorithm>
 #include <fstream>
 
 namespace lagea {
 
-std::string cpu_description() {
-  std::ifstream in("/proc/cpuinfo");
+std::string cpu_description(const std::filesystem::path& cpuinfo) {
+  std::ifstream in(cpuinfo);
   std::string model = "unknown CPU", family, model_number;
-  auto value = [](const std::string& line) { return line.substr(line.find(':') + 2); };
+  // "key\t: value"; a key with no value ("model name\t:") gives ""
+  auto value = [](const std::string& line) {
+    return line.substr(std::min(line.size(), line.find(':') + 2));
+  };
   for (std::string line; std::getline(in, line) && !line.empty();) {  // the first processor's
-    if (line.starts_with("model name")) model = value(line);
+    if (line.starts_with("model name") && !value(line).empty()) model = value(line);
     if (line.starts_with("cpu family")) family = value(line);
     if (line.starts_with("model\t")) model_number = value(line);
   }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -30,6 +31,16 @@ TEST(Host, CpuDescriptionNamesTheModelFamilyAndCores) {
               std::string::npos)
         << cpu;
   }
+}
+
+TEST(Host, CpuInfoWithEmptyValuesStillDescribesTheCpu) {
+  auto path = std::filesystem::path(::testing::TempDir()) / "cpuinfo";
+  std::ofstream(path) << "processor\t: 0\nmodel name\t:\ncpu family\t: 25\nmodel\t\t: 17\n\n"
+                      << "processor\t: 1\nmodel name\t: Other CPU\n";
+  std::string cpu = cpu_description(path);
+  EXPECT_TRUE(cpu.starts_with("unknown CPU (family 25, model 17), "))
+      << cpu;  // the first processor's only
+  std::filesystem::remove(path);
 }
 
 }  // namespace
